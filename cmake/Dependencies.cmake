@@ -1,0 +1,27 @@
+# Every dependency is a Debian 12 package (scripts/setup.sh installs them).
+
+# Eigen before VTK: VTK ships its own FindEigen3 (see TOOLCHAIN.md).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# SuiteSparse 5.12 on Debian has neither a CMake config nor a .pc file.
+find_path(SUITESPARSE_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+set(_suitesparse_libs)
+foreach(_lib cholmod umfpack amd colamd camd ccolamd suitesparseconfig)
+  find_library(SUITESPARSE_${_lib}_LIBRARY NAMES ${_lib} REQUIRED)
+  list(APPEND _suitesparse_libs ${SUITESPARSE_${_lib}_LIBRARY})
+endforeach()
+add_library(SuiteSparse::SuiteSparse INTERFACE IMPORTED)
+set_target_properties(SuiteSparse::SuiteSparse PROPERTIES
+  INTERFACE_INCLUDE_DIRECTORIES "${SUITESPARSE_INCLUDE_DIR}"
+  INTERFACE_LINK_LIBRARIES "${_suitesparse_libs}")
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+# CGAL builds the moulds and hoppers (geometry/); found here so a missing package fails at configure.
+find_package(CGAL REQUIRED)
+
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel IOXML)
+
+find_package(GTest REQUIRED)

@@ -1,0 +1,164 @@
+#include "geometry/seeding.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace fibresph::geometry {
+
+namespace {
+
+int cells_along(double extent, double r0) { return static_cast<int>(std::floor(extent / r0 + 1e-9)); }
+
+// Per-axis lattice coordinates of a box wall: inside the box, and `layers` beyond each face.
+struct AxisSample {
+  double coordinate;
+  int side;       // -1 beyond the lower face, 0 inside, +1 beyond the upper face
+  double offset;  // distance beyond the face (0 inside)
+};
+
+template <int D>
+std::vector<AxisSample> axis_samples(const BoxWall<D>& wall, int k, double r0, int layers) {
+  std::vector<AxisSample> samples;
+  const int inside = cells_along(wall.upper[k] - wall.lower[k], r0);
+  for (int j = layers - 1; j >= 0; --j) samples.push_back({wall.lower[k] - (j + 0.5) * r0, -1, (j + 0.5) * r0});
+  for (int i = 0; i < inside; ++i) samples.push_back({wall.lower[k] + (i + 0.5) * r0, 0, 0.0});
+  for (int j = 0; j < layers; ++j) samples.push_back({wall.upper[k] + (j + 0.5) * r0, +1, (j + 0.5) * r0});
+  return samples;
+}
+
+// True when x lies in the solid layers of the wall (beyond a closed face, within `depth`).
+template <int D>
+bool in_wall_layers(const BoxWall<D>& wall, const Vec<D>& x, double depth) {
+  bool beyond = false;
+  for (int k = 0; k < D; ++k) {
+    if (x[k] < wall.lower[k]) {
+      if (!wall.closed[2 * k] || wall.lower[k] - x[k] > depth) return false;
+      beyond = true;
+    } else if (x[k] > wall.upper[k]) {
+      if (!wall.closed[2 * k + 1] || x[k] - wall.upper[k] > depth) return false;
+      beyond = true;
+    }
+  }
+  return beyond;
+}
+
+}  // namespace
+
+int layers_for_support(double support, double r0) {
+  return std::max(1, static_cast<int>(std::ceil(support / r0 - 1e-9)));
+}
+
+template <int D>
+std::vector<Vec<D>> lattice_points(const Vec<D>& lower, const Vec<D>& upper, double r0) {
+  std::array<int, D> count{};
+  long total = 1;
+  for (int k = 0; k < D; ++k) {
+    count[k] = std::max(0, cells_along(upper[k] - lower[k], r0));
+    total *= count[k];
+  }
+  std::vector<Vec<D>> points;
+  points.reserve(total);
+  std::array<int, D> index{};
+  for (long i = 0; i < total; ++i) {
+    long rest = i;
+    for (int k = 0; k < D; ++k) {
+      index[k] = static_cast<int>(rest % count[k]);
+      rest /= count[k];
+    }
+    Vec<D> x;
+    for (int k = 0; k < D; ++k) x[k] = lower[k] + (index[k] + 0.5) * r0;
+    points.push_back(x);
+  }
+  return points;
+}
+
+template <int D>
+ParticleSet<D> seed_particles(const SeedingInput<D>& input) {
+  const double r0 = input.r0;
+  std::vector<Vec<D>> fluid, fluid_velocity;
+  for (std::size_t i = 0; i < input.fluid.size(); ++i) {
+    const auto& block = input.fluid[i];
+    const auto points = lattice_points<D>(block.lower, block.upper, r0);
+    if (points.empty())
+      throw std::invalid_argument("fluid[" + std::to_string(i) + "] is smaller than one particle spacing r0 = " +
+                                  std::to_string(r0) + " m along some axis");
+    for (const auto& x : points) {
+      for (const auto& wall : input.walls)
+        if (in_wall_layers(wall, x, input.layers * r0))
+          throw std::invalid_argument("fluid[" + std::to_string(i) + "] overlaps the wall layers of '" + wall.name +
+                                      "'");
+      fluid.push_back(x);
+      fluid_velocity.push_back(block.velocity);
+    }
+  }
+
+  struct BoundarySeed {
+    Vec<D> x, normal;
+    double depth;
+    int wall;
+  };
+  std::vector<BoundarySeed> boundary;
+  for (std::size_t w = 0; w < input.walls.size(); ++w) {
+    const auto& wall = input.walls[w];
+    std::array<std::vector<AxisSample>, D> samples;
+    long total = 1;
+    for (int k = 0; k < D; ++k) {
+      samples[k] = axis_samples(wall, k, r0, input.layers);
+      total *= static_cast<long>(samples[k].size());
+    }
+    for (long i = 0; i < total; ++i) {
+      long rest = i;
+      Vec<D> x, towards_fluid = Vec<D>::Zero();
+      bool outside = false, open = false;
+      for (int k = 0; k < D; ++k) {
+        const auto& s = samples[k][rest % samples[k].size()];
+        rest /= static_cast<long>(samples[k].size());
+        x[k] = s.coordinate;
+        if (s.side != 0) {
+          outside = true;
+          open = open || !wall.closed[2 * k + (s.side > 0 ? 1 : 0)];
+          towards_fluid[k] = -s.side * s.offset;
+        }
+      }
+      if (!outside || open) continue;
+      const double depth = towards_fluid.norm();
+      boundary.push_back({x, towards_fluid / depth, depth, static_cast<int>(w)});
+    }
+  }
+
+  ParticleSet<D> particles;
+  const int nf = static_cast<int>(fluid.size());
+  const int nb = static_cast<int>(boundary.size());
+  const int n = nf + nb;
+  particles.fluid_count = nf;
+  particles.position.resize(D, n);
+  particles.velocity = VecArray<D>::Zero(D, n);
+  particles.mass = Eigen::VectorXd::Constant(n, input.density * std::pow(r0, D));
+  particles.density = Eigen::VectorXd::Constant(n, input.density);
+  particles.pressure = Eigen::VectorXd::Zero(n);
+  particles.kind.resize(n);
+  particles.wall_normal.resize(D, nb);
+  particles.wall_depth.resize(nb);
+  particles.wall_index.resize(nb);
+  for (int a = 0; a < nf; ++a) {
+    particles.position.col(a) = fluid[a];
+    particles.velocity.col(a) = fluid_velocity[a];
+    particles.kind[a] = ParticleKind::fluid;
+  }
+  for (int k = 0; k < nb; ++k) {
+    particles.position.col(nf + k) = boundary[k].x;
+    particles.kind[nf + k] = boundary[k].depth < r0 ? ParticleKind::wall : ParticleKind::dummy;
+    particles.wall_normal.col(k) = boundary[k].normal;
+    particles.wall_depth[k] = boundary[k].depth;
+    particles.wall_index[k] = boundary[k].wall;
+  }
+  particles.finalise();
+  return particles;
+}
+
+template std::vector<Vec<2>> lattice_points<2>(const Vec<2>&, const Vec<2>&, double);
+template std::vector<Vec<3>> lattice_points<3>(const Vec<3>&, const Vec<3>&, double);
+template ParticleSet<2> seed_particles<2>(const SeedingInput<2>&);
+template ParticleSet<3> seed_particles<3>(const SeedingInput<3>&);
+
+}  // namespace fibresph::geometry

@@ -1,0 +1,32 @@
+#pragma once
+// Turns shapes into particles: fluid on a lattice, walls as a wall layer plus dummy layers that fill
+// the kernel support, each boundary particle with its wall normal and its depth behind the wall.
+#include <stdexcept>
+#include <vector>
+
+#include "geometry/shapes.hpp"
+#include "sim/particles.hpp"
+
+namespace fibresph::geometry {
+
+template <int D>
+struct SeedingInput {
+  double r0 = 0.01;
+  double density = 1000.0;
+  int layers = 3;  // boundary layers behind each wall face
+  std::vector<BoxWall<D>> walls;
+  std::vector<FluidBlock<D>> fluid;
+};
+
+// Number of boundary layers that fill a kernel support of radius `support`.
+int layers_for_support(double support, double r0);
+
+// Fluid particles of one block (cell-centred lattice); empty if the block holds none.
+template <int D>
+std::vector<Vec<D>> lattice_points(const Vec<D>& lower, const Vec<D>& upper, double r0);
+
+// Throws std::invalid_argument naming the block or wall when the input cannot be seeded.
+template <int D>
+ParticleSet<D> seed_particles(const SeedingInput<D>& input);
+
+}  // namespace fibresph::geometry

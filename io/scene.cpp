@@ -1,0 +1,411 @@
+#include "io/scene.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/scene_schema.hpp"
+#include "sim/kernel.hpp"
+
+namespace fibresph::io {
+
+using nlohmann::json;
+
+namespace {
+
+std::string show(const json& value) {
+  std::string s = value.dump();
+  return s.size() > 80 ? s.substr(0, 77) + "..." : s;
+}
+
+[[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& message) {
+  throw SceneError("scene '" + source + "': " + (key.empty() ? "" : "key '" + key + "': ") + message);
+}
+
+// Checks one value against its spec; key is the concrete path (walls.0.min) for messages.
+void check_value(const std::string& source, const std::string& key, const KeySpec& spec, const json& value,
+                 int dimension) {
+  auto bad = [&](const std::string& why) { fail(source, key, "value " + show(value) + " " + why); };
+  switch (spec.type) {
+    case KeyType::number:
+    case KeyType::integer: {
+      if (!value.is_number()) bad("is not a number");
+      if (spec.type == KeyType::integer && !value.is_number_integer()) bad("is not an integer");
+      const double v = value.get<double>();
+      if (!std::isfinite(v)) bad("is not finite");
+      if (spec.minimum) {
+        if (spec.exclusive_minimum && !(v > *spec.minimum))
+          bad("is out of range (must be > " + show(*spec.minimum) + ")");
+        if (!spec.exclusive_minimum && v < *spec.minimum)
+          bad("is out of range (must be >= " + show(*spec.minimum) + ")");
+      }
+      if (spec.maximum && v > *spec.maximum) bad("is out of range (must be <= " + show(*spec.maximum) + ")");
+      break;
+    }
+    case KeyType::boolean:
+      if (!value.is_boolean()) bad("is not true or false");
+      break;
+    case KeyType::string:
+      if (!value.is_string()) bad("is not a string");
+      if (!spec.choices.empty()) {
+        bool known = false;
+        std::string options;
+        for (const auto& c : spec.choices) {
+          known = known || value.get<std::string>() == c;
+          options += (options.empty() ? "" : ", ") + c;
+        }
+        if (!known) bad("is not one of: " + options);
+      }
+      break;
+    case KeyType::vector:
+      if (!value.is_array() || static_cast<int>(value.size()) != dimension)
+        bad("must be a list of " + std::to_string(dimension) + " numbers (the scene is " +
+            std::to_string(dimension) + "D)");
+      for (const auto& x : value)
+        if (!x.is_number() || !std::isfinite(x.get<double>())) bad("must hold finite numbers only");
+      break;
+    case KeyType::flags:
+      if (!value.is_array() || static_cast<int>(value.size()) != dimension)
+        bad("must be a list of " + std::to_string(dimension) + " booleans");
+      for (const auto& x : value)
+        if (!x.is_boolean()) bad("must hold true or false only");
+      break;
+    case KeyType::faces:
+      if (!value.is_array()) bad("must be a list of face names");
+      for (const auto& x : value) {
+        bool known = false;
+        for (int f = 0; f < 2 * dimension; ++f) known = known || (x.is_string() && x.get<std::string>() == spec.choices[f]);
+        if (!known) bad("holds " + show(x) + ", which is not a face of a " + std::to_string(dimension) + "D box");
+      }
+      break;
+    case KeyType::object_list:
+      if (!value.is_array()) bad("must be a list of objects");
+      break;
+  }
+}
+
+// Walks an object against the schema below `prefix`, filling defaults into `out`.
+void resolve_object(const std::string& source, const json& in, json& out, const std::string& schema_prefix,
+                    const std::string& key_prefix, int dimension) {
+  if (!in.is_object()) fail(source, key_prefix.empty() ? "" : key_prefix.substr(0, key_prefix.size() - 1),
+                            "must be an object, got " + show(in));
+  // Unknown keys first, so a typo is reported as such.
+  for (const auto& [name, value] : in.items()) {
+    const std::string schema_path = schema_prefix + name;
+    const std::string key = key_prefix + name;
+    bool known = find_key(schema_path) != nullptr;
+    bool is_group = false;
+    for (const auto& spec : scene_schema())
+      if (spec.path.rfind(schema_path + ".", 0) == 0) is_group = true;
+    if (!known && !is_group) {
+      std::string hint;
+      for (const auto& spec : scene_schema())
+        if (spec.path.rfind(schema_prefix, 0) == 0) {
+          const std::string rest = spec.path.substr(schema_prefix.size());
+          const std::string head = rest.substr(0, rest.find_first_of(".["));
+          if (hint.find(" " + head + ",") == std::string::npos && head.find('[') == std::string::npos)
+            hint += " " + head + ",";
+        }
+      if (!hint.empty()) hint.pop_back();
+      fail(source, key, "unknown key (known here:" + hint + ")");
+    }
+    if (is_group && !known) {
+      json& child = out[name];
+      if (!child.is_object()) child = json::object();
+      resolve_object(source, value, child, schema_path + ".", key + ".", dimension);
+    }
+  }
+  // Then every direct key of this level: check or default.
+  for (const auto& spec : scene_schema()) {
+    if (spec.path.rfind(schema_prefix, 0) != 0) continue;
+    const std::string rest = spec.path.substr(schema_prefix.size());
+    if (rest.find_first_of(".[") != std::string::npos) {
+      // A group below this level: make sure it exists so that its defaults are filled.
+      const std::string head = rest.substr(0, rest.find_first_of(".["));
+      if (rest[head.size()] == '.' && !out.contains(head)) {
+        out[head] = json::object();
+        resolve_object(source, json::object(), out[head], schema_prefix + head + ".", key_prefix + head + ".",
+                       dimension);
+      }
+      continue;
+    }
+    const std::string key = key_prefix + rest;
+    if (in.contains(rest)) {
+      check_value(source, key, spec, in.at(rest), dimension);
+      if (spec.type == KeyType::object_list) {
+        json items = json::array();
+        for (std::size_t i = 0; i < in.at(rest).size(); ++i) {
+          json item = json::object();
+          resolve_object(source, in.at(rest)[i], item, spec.path + "[].", key + "." + std::to_string(i) + ".",
+                         dimension);
+          items.push_back(item);
+        }
+        out[rest] = items;
+      } else {
+        out[rest] = in.at(rest);
+      }
+    } else if (spec.required) {
+      fail(source, key, "is required (" + spec.doc + ")");
+    } else if (!spec.default_value.is_null()) {
+      out[rest] = spec.default_value;
+    }
+  }
+}
+
+std::vector<double> vec(const json& v) { return v.get<std::vector<double>>(); }
+
+// Fills defaults that depend on other keys, then checks what single keys cannot.
+void finish(const std::string& source, json& s, int d) {
+  if (!s.contains("gravity")) {
+    json g = json::array();
+    for (int k = 0; k < d; ++k) g.push_back(k == d - 1 ? -9.81 : 0.0);
+    s["gravity"] = g;
+  }
+  if (!s["domain"].contains("periodic")) s["domain"]["periodic"] = std::vector<bool>(d, false);
+  for (std::size_t i = 0; i < s["walls"].size(); ++i) {
+    json& w = s["walls"][i];
+    if (w["name"].get<std::string>().empty()) w["name"] = "wall" + std::to_string(i);
+    if (!w.contains("velocity")) w["velocity"] = std::vector<double>(d, 0.0);
+  }
+  for (auto& f : s["fluid"])
+    if (!f.contains("velocity")) f["velocity"] = std::vector<double>(d, 0.0);
+  if (s["output"]["interval"].get<double>() == 0.0) s["output"]["interval"] = s["time"]["end"].get<double>() / 50.0;
+
+  const auto lo = vec(s["domain"]["min"]), hi = vec(s["domain"]["max"]);
+  const auto periodic = s["domain"]["periodic"].get<std::vector<bool>>();
+  const double r0 = s["resolution"]["r0"].get<double>();
+  const double support = 2.0 * s["kernel"]["h_over_r0"].get<double>() * r0;
+  for (int k = 0; k < d; ++k) {
+    if (!(hi[k] > lo[k])) fail(source, "domain.max", "value " + show(s["domain"]["max"]) + " must exceed domain.min " +
+                                                        show(s["domain"]["min"]) + " on every axis");
+    if (periodic[k]) {
+      const double cells = (hi[k] - lo[k]) / r0;
+      if (std::abs(cells - std::round(cells)) > 1e-6)
+        fail(source, "domain.periodic", "periodic axis " + std::to_string(k) + " has length " + show(hi[k] - lo[k]) +
+                                            " m, not a whole number of r0 = " + show(r0) + " m");
+      if (hi[k] - lo[k] < 2.0 * support)
+        fail(source, "domain.periodic", "periodic axis " + std::to_string(k) + " is shorter than two kernel supports (" +
+                                            show(2.0 * support) + " m)");
+    }
+  }
+  if (s["fluid"].empty()) fail(source, "fluid", "needs at least one fluid block");
+  for (std::size_t i = 0; i < s["fluid"].size(); ++i) {
+    const std::string key = "fluid." + std::to_string(i);
+    const auto bl = vec(s["fluid"][i]["min"]), bh = vec(s["fluid"][i]["max"]);
+    for (int k = 0; k < d; ++k) {
+      if (!(bh[k] > bl[k]))
+        fail(source, key + ".max", "value " + show(s["fluid"][i]["max"]) + " must exceed " + key + ".min " +
+                                       show(s["fluid"][i]["min"]) + " on every axis (the block is empty)");
+      if (bh[k] - bl[k] < r0 * (1.0 - 1e-9))
+        fail(source, key, "block is thinner than one particle spacing r0 = " + show(r0) + " m along axis " +
+                              std::to_string(k) + " (it would hold no particle)");
+      if (bl[k] < lo[k] - 1e-12 || bh[k] > hi[k] + 1e-12)
+        fail(source, key, "block " + show(s["fluid"][i]["min"]) + " - " + show(s["fluid"][i]["max"]) +
+                              " lies outside the domain " + show(s["domain"]["min"]) + " - " + show(s["domain"]["max"]));
+    }
+  }
+  for (std::size_t i = 0; i < s["walls"].size(); ++i) {
+    const json& w = s["walls"][i];
+    const std::string key = "walls." + std::to_string(i);
+    const auto wl = vec(w["min"]), wh = vec(w["max"]);
+    const auto open = w["open"].get<std::vector<std::string>>();
+    for (int k = 0; k < d; ++k) {
+      if (!(wh[k] > wl[k])) fail(source, key + ".max", "value " + show(w["max"]) + " must exceed " + key + ".min " + show(w["min"]));
+      if (periodic[k]) {
+        const std::string a = geometry::face_name(2 * k), b = geometry::face_name(2 * k + 1);
+        const bool both_open = std::find(open.begin(), open.end(), a) != open.end() &&
+                               std::find(open.begin(), open.end(), b) != open.end();
+        if (!both_open)
+          fail(source, key + ".open", "axis " + std::to_string(k) + " is periodic, so faces " + a + " and " + b +
+                                          " of wall '" + w["name"].get<std::string>() + "' must be open");
+      }
+    }
+  }
+  const auto& m = s["material"];
+  const std::string model = m["model"];
+  if (model == "newtonian" && m["tau0"].get<double>() > 0.0)
+    fail(source, "material.model", "value \"newtonian\" contradicts material.tau0 = " + show(m["tau0"]) + " Pa");
+  if (s["viscosity"]["scheme"] == "explicit") {
+    const double mu = (model == "newtonian" ? 0.0 : m["m"].get<double>() * m["tau0"].get<double>()) + m["eta"].get<double>();
+    const double mu_eff = m["mu_max"].get<double>() > 0.0 ? std::min(mu, m["mu_max"].get<double>()) : mu;
+    const double dt = s["time"]["alpha2"].get<double>() * r0 * r0 * m["density"].get<double>() / mu_eff;
+    const double steps = s["time"]["end"].get<double>() / dt;
+    if (steps > 1e9)
+      fail(source, "viscosity.scheme",
+           "value \"explicit\" needs dt <= alpha2 r0^2 rho / (eta + m tau0) = " + show(dt) + " s, about " + show(steps) +
+               " steps to time.end; use \"implicit\" or a smaller material.m");
+  }
+}
+
+int dimension_of(const std::string& source, const json& raw) {
+  if (!raw.is_object()) fail(source, "", "the top level must be a JSON object");
+  if (!raw.contains("domain") || !raw["domain"].is_object() || !raw["domain"].contains("min"))
+    fail(source, "domain.min", "is required (it sets the dimension: 2 or 3 numbers)");
+  const json& lo = raw["domain"]["min"];
+  if (!lo.is_array() || (lo.size() != 2 && lo.size() != 3))
+    fail(source, "domain.min", "value " + show(lo) + " must be a list of 2 or 3 numbers");
+  return static_cast<int>(lo.size());
+}
+
+}  // namespace
+
+void apply_override(json& scene, const std::string& assignment, const std::string& source) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SceneError("--set '" + assignment + "': expected key.path=value");
+  const std::string path = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  json value = json::parse(text, nullptr, false);
+  if (value.is_discarded()) value = text;  // a bare word is a string
+  json* node = &scene;
+  std::stringstream parts(path);
+  std::string part, walked;
+  std::vector<std::string> segments;
+  while (std::getline(parts, part, '.')) segments.push_back(part);
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const std::string& seg = segments[i];
+    if (seg.empty()) throw SceneError("--set '" + assignment + "': empty part in key path '" + path + "'");
+    walked += (walked.empty() ? "" : ".") + seg;
+    const bool last = i + 1 == segments.size();
+    if (node->is_array()) {
+      const bool numeric = seg.find_first_not_of("0123456789") == std::string::npos;
+      if (!numeric || std::stoul(seg) >= node->size())
+        throw SceneError("scene '" + source + "': --set '" + assignment + "': '" + walked +
+                         "' is not an item of a list of " + std::to_string(node->size()));
+      node = &(*node)[std::stoul(seg)];
+    } else {
+      if (!node->is_object()) *node = json::object();
+      node = &(*node)[seg];
+    }
+    if (last) *node = value;
+  }
+}
+
+Scene parse_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+  json raw = json::parse(text, nullptr, false);
+  if (raw.is_discarded()) {
+    // Parse again with exceptions to get the position of the error.
+    try {
+      raw = json::parse(text);
+    } catch (const json::parse_error& e) {
+      throw SceneError("scene '" + source + "': invalid JSON: " + e.what());
+    }
+  }
+  for (const auto& o : overrides) apply_override(raw, o, source);
+  Scene scene;
+  scene.source = source;
+  scene.dimension = dimension_of(source, raw);
+  json resolved = json::object();
+  resolve_object(source, raw, resolved, "", "", scene.dimension);
+  finish(source, resolved, scene.dimension);
+  scene.name = resolved["name"].get<std::string>();
+  if (scene.name.empty()) {
+    scene.name = std::filesystem::path(source).stem().string();
+    resolved["name"] = scene.name;
+  }
+  scene.resolved = resolved;
+  // Typed conversion and seeding checks now, so that every error surfaces before any output.
+  try {
+    if (scene.dimension == 2)
+      geometry::seed_particles(make_setup<2>(scene).seeding);
+    else
+      geometry::seed_particles(make_setup<3>(scene).seeding);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError("scene '" + source + "': " + e.what());
+  }
+  return scene;
+}
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw SceneError("scene '" + path + "': cannot open the file (" +
+                            (std::filesystem::exists(path) ? "not readable" : "no such file") + ")");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parse_scene(buffer.str(), path, overrides);
+}
+
+template <int D>
+SceneSetup<D> make_setup(const Scene& scene) {
+  const json& s = scene.resolved;
+  auto v = [](const json& j) {
+    Vec<D> x;
+    for (int k = 0; k < D; ++k) x[k] = j[k].get<double>();
+    return x;
+  };
+  SceneSetup<D> setup;
+  auto& c = setup.settings;
+  c.domain.lower = v(s["domain"]["min"]);
+  c.domain.upper = v(s["domain"]["max"]);
+  for (int k = 0; k < D; ++k) c.domain.periodic[k] = s["domain"]["periodic"][k].get<bool>();
+  c.gravity = v(s["gravity"]);
+  c.r0 = s["resolution"]["r0"];
+  c.kernel = kernel_type_from_name(s["kernel"]["type"]);
+  c.h_over_r0 = s["kernel"]["h_over_r0"];
+  c.gradient_correction = s["kernel"]["gradient_correction"];
+
+  const auto& m = s["material"];
+  c.density = m["density"];
+  c.rheology.eta = m["eta"];
+  c.rheology.tau0 = m["tau0"];
+  c.rheology.m = m["m"];
+  c.rheology.n = m["n"];
+  c.rheology.mu_max = m["mu_max"];
+  const std::string model = m["model"];
+  if (model == "auto")
+    c.rheology.model = c.rheology.n != 1.0 ? RheologyModel::herschel_bulkley
+                       : c.rheology.tau0 > 0.0 ? RheologyModel::bingham : RheologyModel::newtonian;
+  else
+    c.rheology.model = rheology_model_from_name(model);
+
+  c.viscosity_scheme = viscosity_scheme_from_name(s["viscosity"]["scheme"]);
+  c.viscosity_solver = {s["viscosity"]["solver"], s["viscosity"]["tolerance"], s["viscosity"]["max_iterations"]};
+  c.picard_iterations = s["viscosity"]["picard_iterations"];
+  c.picard_tolerance = s["viscosity"]["picard_tolerance"];
+  c.pair_mean = pair_mean_from_name(s["viscosity"]["pair_mean"]);
+
+  const auto& p = s["pressure"];
+  c.pressure_solver = {p["solver"], p["tolerance"], p["max_iterations"]};
+  c.incremental_pressure = p["incremental"];
+  c.laplacian_correction = p["laplacian_correction"];
+  c.laplacian_sweeps = p["laplacian_sweeps"];
+  c.laplacian_tolerance = p["laplacian_tolerance"];
+  c.free_surface_threshold = p["free_surface_threshold"];
+
+  c.shifting = s["shifting"]["enabled"];
+  c.shifting_coefficient = s["shifting"]["coefficient"];
+  c.shifting_max = s["shifting"]["max_fraction"];
+
+  c.end_time = s["time"]["end"];
+  c.alpha1 = s["time"]["alpha1"];
+  c.alpha2 = s["time"]["alpha2"];
+  c.force_coefficient = s["time"]["force_coefficient"];
+  c.fixed_dt = s["time"]["dt"];
+  c.max_dt = s["time"]["dt_max"];
+  c.output_interval = s["output"]["interval"];
+
+  auto& g = setup.seeding;
+  g.r0 = c.r0;
+  g.density = c.density;
+  g.layers = geometry::layers_for_support(2.0 * c.h(), c.r0);
+  for (const auto& w : s["walls"]) {
+    c.walls.push_back({w["name"], wall_condition_from_name(w["condition"]), v(w["velocity"])});
+    geometry::BoxWall<D> box;
+    box.name = w["name"];
+    box.lower = v(w["min"]);
+    box.upper = v(w["max"]);
+    box.closed.fill(true);
+    for (const auto& face : w["open"])
+      for (int f = 0; f < 2 * D; ++f)
+        if (face.get<std::string>() == geometry::face_name(f)) box.closed[f] = false;
+    g.walls.push_back(box);
+  }
+  for (const auto& f : s["fluid"]) g.fluid.push_back({v(f["min"]), v(f["max"]), v(f["velocity"])});
+  return setup;
+}
+
+template SceneSetup<2> make_setup<2>(const Scene&);
+template SceneSetup<3> make_setup<3>(const Scene&);
+
+}  // namespace fibresph::io

@@ -1,0 +1,46 @@
+#pragma once
+// Scene files: JSON -> validated, fully resolved scene. Bad input throws SceneError with the file,
+// the key path, the value and the reason; nothing is written before a scene is valid.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "geometry/seeding.hpp"
+#include "sim/settings.hpp"
+
+namespace fibresph::io {
+
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Scene {
+  std::string source;       // file the scene came from ("<string>" for text)
+  std::string name;
+  int dimension = 2;
+  nlohmann::json resolved;  // every key, defaults and overrides applied
+};
+
+// Reads a file; overrides are "key.path=value" strings (the value is JSON, or a bare string).
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+// Same from JSON text (tests).
+Scene parse_scene(const std::string& text, const std::string& source = "<string>",
+                  const std::vector<std::string>& overrides = {});
+
+// Applies one "key.path=value" override to raw scene JSON.
+void apply_override(nlohmann::json& scene, const std::string& assignment, const std::string& source);
+
+template <int D>
+struct SceneSetup {
+  SimulationSettings<D> settings;
+  geometry::SeedingInput<D> seeding;
+};
+
+// Typed settings of a resolved scene of dimension D (D must equal scene.dimension).
+template <int D>
+SceneSetup<D> make_setup(const Scene& scene);
+
+}  // namespace fibresph::io

@@ -1,0 +1,209 @@
+#include "io/scene_schema.hpp"
+
+#include <sstream>
+
+#include "sim/linear_solver.hpp"
+
+namespace fibresph::io {
+
+using nlohmann::json;
+
+namespace {
+
+KeySpec number(std::string path, json def, std::string unit, std::string doc, std::optional<double> min = {},
+               std::optional<double> max = {}, bool exclusive_min = false) {
+  KeySpec k{std::move(path), KeyType::number, std::move(def)};
+  k.required = k.default_value.is_null();
+  k.minimum = min;
+  k.maximum = max;
+  k.exclusive_minimum = exclusive_min;
+  k.unit = std::move(unit);
+  k.doc = std::move(doc);
+  return k;
+}
+KeySpec positive(std::string path, json def, std::string unit, std::string doc, std::optional<double> max = {}) {
+  return number(std::move(path), std::move(def), std::move(unit), std::move(doc), 0.0, max, true);
+}
+KeySpec integer(std::string path, int def, int min, int max, std::string doc) {
+  KeySpec k{std::move(path), KeyType::integer, def};
+  k.minimum = min;
+  k.maximum = max;
+  k.doc = std::move(doc);
+  return k;
+}
+KeySpec boolean(std::string path, bool def, std::string doc) {
+  KeySpec k{std::move(path), KeyType::boolean, def};
+  k.doc = std::move(doc);
+  return k;
+}
+KeySpec choice(std::string path, std::string def, std::vector<std::string> choices, std::string doc) {
+  KeySpec k{std::move(path), KeyType::string, def.empty() ? json() : json(def)};
+  k.required = def.empty();
+  k.choices = std::move(choices);
+  k.doc = std::move(doc);
+  return k;
+}
+KeySpec text(std::string path, json def, std::string doc) {
+  KeySpec k{std::move(path), KeyType::string, std::move(def)};
+  k.doc = std::move(doc);
+  return k;
+}
+KeySpec vector(std::string path, json def, std::string unit, std::string doc) {
+  KeySpec k{std::move(path), KeyType::vector, std::move(def)};
+  k.required = k.default_value.is_null();
+  k.unit = std::move(unit);
+  k.doc = std::move(doc);
+  return k;
+}
+KeySpec derived_vector(std::string path, std::string unit, std::string doc) {
+  KeySpec k = vector(std::move(path), json(), std::move(unit), std::move(doc));
+  k.required = false;  // the default depends on the dimension
+  return k;
+}
+KeySpec list(std::string path, bool required, std::string doc) {
+  KeySpec k{std::move(path), KeyType::object_list, required ? json() : json::array()};
+  k.required = required;
+  k.doc = std::move(doc);
+  return k;
+}
+
+std::vector<KeySpec> build() {
+  const auto solvers = linear_solver_names();
+  return {
+      text("name", "", "Name of the scene, shown in logs; defaults to the file name."),
+      text("description", "", "Free text describing the scene."),
+
+      vector("domain.min", json(), "m", "Lower corner of the simulation box (2 or 3 numbers; sets the dimension)."),
+      vector("domain.max", json(), "m", "Upper corner of the simulation box. A fluid particle leaving it ends the run (exit 3)."),
+      {"domain.periodic", KeyType::flags, json(), false, {}, {}, false, {}, "",
+       "Per axis, true for a periodic axis (default all false). Its length must be a whole number of r0 "
+       "and at least two kernel supports."},
+
+      derived_vector("gravity", "m/s^2", "Body force per unit mass; default -9.81 along y (2D) or z (3D)."),
+
+      positive("resolution.r0", json(), "m", "Initial particle spacing."),
+
+      choice("kernel.type", "wendland_c2", {"wendland_c2", "cubic_spline"}, "Smoothing kernel (support 2h)."),
+      number("kernel.h_over_r0", 1.3, "-", "Smoothing length h as a multiple of r0.", 1.0, 3.0),
+      boolean("kernel.gradient_correction", true,
+              "Kernel-gradient correction (exact gradients of linear fields, also at the free surface)."),
+
+      positive("material.density", json(), "kg/m^3", "Density of the mix."),
+      positive("material.eta", json(), "Pa s", "Plastic viscosity (Newtonian viscosity; consistency K [Pa s^n] for Herschel-Bulkley)."),
+      number("material.tau0", 0.0, "Pa", "Yield stress; 0 gives a Newtonian fluid (unless model says otherwise).", 0.0),
+      positive("material.m", 1.0e4, "s", "Papanastasiou exponent of tau = eta gd + tau0 (1 - exp(-m gd)) (paper eq. 1)."),
+      positive("material.n", 1.0, "-", "Herschel-Bulkley exponent (1 = Bingham).", 5.0),
+      choice("material.model", "auto", {"auto", "newtonian", "bingham", "herschel_bulkley"},
+             "Rheology law; auto = newtonian when tau0 = 0 and n = 1, bingham when n = 1, else herschel_bulkley."),
+      number("material.mu_max", 0.0, "Pa s", "Cap on the effective viscosity (bi-viscosity model); 0 = no cap.", 0.0),
+
+      list("walls", false, "Rigid container walls: boundary particles in layers that fill the kernel support."),
+      text("walls[].name", "", "Name used in messages; default wall<index>."),
+      choice("walls[].type", "box", {"box"}, "Shape: an axis-aligned box whose inside holds the fluid."),
+      vector("walls[].min", json(), "m", "Lower corner of the box inside."),
+      vector("walls[].max", json(), "m", "Upper corner of the box inside."),
+      {"walls[].open", KeyType::faces, json::array(), false, {}, {}, false, {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"},
+       "", "Faces left open (no wall), e.g. [\"ymax\"] for an open-topped tank; faces along a periodic axis must be open."},
+      choice("walls[].condition", "no_slip", {"no_slip", "free_slip"}, "Velocity condition at the wall."),
+      derived_vector("walls[].velocity", "m/s", "Tangential velocity of the wall surface (a lid, a belt); default 0."),
+
+      list("fluid", true, "Blocks of fluid, each filled with particles on a lattice of spacing r0."),
+      vector("fluid[].min", json(), "m", "Lower corner of the block."),
+      vector("fluid[].max", json(), "m", "Upper corner of the block."),
+      derived_vector("fluid[].velocity", "m/s", "Initial velocity of the block; default 0."),
+
+      positive("time.end", json(), "s", "Simulated time at which the run ends."),
+      positive("time.alpha1", 0.1, "-", "CFL coefficient of paper eq. 12: dt <= alpha1 r0 / V_max.", 1.0),
+      positive("time.alpha2", 0.1, "-", "Viscous coefficient of paper eq. 12: dt <= alpha2 r0^2 rho / mu (explicit viscosity).", 1.0),
+      positive("time.force_coefficient", 0.25, "-", "Body-force limit dt <= c sqrt(h / |g|).", 1.0),
+      number("time.dt", 0.0, "s", "Fixed time step; 0 = adaptive (eq. 12).", 0.0),
+      number("time.dt_max", 0.0, "s", "Upper bound on the adaptive time step; 0 = none.", 0.0),
+
+      number("output.interval", 0.0, "s", "Simulated time between frames; 0 = time.end / 50.", 0.0),
+
+      choice("viscosity.scheme", "implicit", {"implicit", "explicit"},
+             "implicit: sparse solve, dt limited by CFL only; explicit: the paper's scheme, dt also <= alpha2 r0^2 rho / mu."),
+      choice("viscosity.solver", "cg_ichol", solvers, "Linear solver of the implicit viscous system."),
+      positive("viscosity.tolerance", 1e-8, "-", "Relative residual of the viscous solve.", 1e-2),
+      integer("viscosity.max_iterations", 1000, 1, 1000000, "Iteration limit of a Krylov viscous solve."),
+      integer("viscosity.picard_iterations", 1, 1, 100, "Picard sweeps on mu(u*); 1 = viscosity lagged from the last step."),
+      positive("viscosity.picard_tolerance", 1e-3, "-", "Relative change of u* that ends the Picard sweeps."),
+      choice("viscosity.pair_mean", "harmonic", {"harmonic", "arithmetic", "midpoint"},
+             "Viscosity of a particle pair: harmonic or arithmetic mean, or mu of the mean shear rate."),
+
+      choice("pressure.solver", "cg_ichol", solvers, "Linear solver of the pressure Poisson equation."),
+      positive("pressure.tolerance", 1e-8, "-", "Relative residual of the PPE solve.", 1e-2),
+      integer("pressure.max_iterations", 2000, 1, 1000000, "Iteration limit of a Krylov PPE solve."),
+      boolean("pressure.incremental", false,
+              "Incremental projection (predictor carries -grad p_n): keeps a fluid at rest exactly at rest; not yet stable in violent free-surface flow. false = the paper's plain scheme."),
+      boolean("pressure.laplacian_correction", true,
+              "Deferred correction making the PPE exact for linear pressure at the free surface."),
+      integer("pressure.laplacian_sweeps", 20, 0, 1000, "Most correction sweeps per step."),
+      positive("pressure.laplacian_tolerance", 1e-6, "-", "Relative pressure change that ends the sweeps."),
+      number("pressure.free_surface_threshold", 0.0, "-",
+             "Free surface where div r is below this; 0 = 1.5 (2D) / 2.4 (3D) (Lind et al. 2012).", 0.0, 3.0),
+
+      boolean("shifting.enabled", false, "Fickian particle shifting (Lind et al. 2012), off in unyielded plugs."),
+      positive("shifting.coefficient", 2.0, "-", "A in D = A h |u| dt.", 100.0),
+      positive("shifting.max_fraction", 0.2, "-", "Largest shift per step as a fraction of r0.", 1.0),
+  };
+}
+
+std::string type_name(const KeySpec& k) {
+  switch (k.type) {
+    case KeyType::number: return "number";
+    case KeyType::integer: return "integer";
+    case KeyType::boolean: return "boolean";
+    case KeyType::string: return "string";
+    case KeyType::vector: return "vector";
+    case KeyType::flags: return "list of booleans";
+    case KeyType::faces: return "list of faces";
+    case KeyType::object_list: return "list of objects";
+  }
+  return "?";
+}
+
+}  // namespace
+
+const std::vector<KeySpec>& scene_schema() {
+  static const std::vector<KeySpec> schema = build();
+  return schema;
+}
+
+const KeySpec* find_key(const std::string& schema_path) {
+  for (const auto& k : scene_schema())
+    if (k.path == schema_path) return &k;
+  return nullptr;
+}
+
+std::string scene_schema_markdown() {
+  std::ostringstream out;
+  out << "# Scene format\n\n"
+         "A scene is one JSON file (see `examples/`). SI units everywhere. Keys are grouped by their first\n"
+         "part; `walls[]` and `fluid[]` are lists of objects. Any key can be overridden on the command line\n"
+         "with `--set key.path=value` (list items by index: `--set walls.0.condition=free_slip`).\n"
+         "Unknown keys, wrong types and out-of-range values are refused with the key path, the value and\n"
+         "the reason (exit status 2, before any output is written). The fully resolved scene, defaults\n"
+         "included, is written to `DIR/scene.json` of every run.\n\n"
+         "This page is generated by `fibresph keys` from the table the program validates against.\n\n"
+         "| key | type | unit | default | allowed | meaning |\n|---|---|---|---|---|---|\n";
+  for (const auto& k : scene_schema()) {
+    std::string def = k.required ? "required" : k.default_value.is_null() ? "see meaning" : k.default_value.dump();
+    if (def == "\"\"") def = "see meaning";
+    std::string allowed;
+    if (!k.choices.empty()) {
+      for (std::size_t i = 0; i < k.choices.size(); ++i) allowed += (i ? ", " : "") + std::string("`") + k.choices[i] + "`";
+    } else if (k.minimum || k.maximum) {
+      std::ostringstream range;
+      if (k.minimum) range << (k.exclusive_minimum ? "> " : ">= ") << *k.minimum;
+      if (k.minimum && k.maximum) range << ", ";
+      if (k.maximum) range << "<= " << *k.maximum;
+      allowed = range.str();
+    }
+    out << "| `" << k.path << "` | " << type_name(k) << " | " << (k.unit.empty() ? "" : k.unit) << " | " << def
+        << " | " << allowed << " | " << k.doc << " |\n";
+  }
+  return out.str();
+}
+
+}  // namespace fibresph::io

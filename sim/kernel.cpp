@@ -1,0 +1,52 @@
+#include "sim/kernel.hpp"
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace fibresph {
+
+KernelType kernel_type_from_name(const std::string& name) {
+  if (name == "wendland_c2") return KernelType::wendland_c2;
+  if (name == "cubic_spline") return KernelType::cubic_spline;
+  throw std::invalid_argument("unknown kernel '" + name + "'");
+}
+
+const char* to_string(KernelType type) {
+  return type == KernelType::wendland_c2 ? "wendland_c2" : "cubic_spline";
+}
+
+template <int D>
+Kernel<D>::Kernel(KernelType type, double h) : type_(type), h_(h) {
+  const double pi = 3.14159265358979323846;
+  const double hd = D == 2 ? h * h : h * h * h;
+  if (type == KernelType::wendland_c2)
+    alpha_ = (D == 2 ? 7.0 / (4.0 * pi) : 21.0 / (16.0 * pi)) / hd;
+  else
+    alpha_ = (D == 2 ? 10.0 / (7.0 * pi) : 1.0 / pi) / hd;
+}
+
+template <int D>
+double laplacian_normalisation(const Kernel<D>& kernel, double r0, double eps2) {
+  const int reach = static_cast<int>(std::ceil(kernel.support() / r0)) + 1;
+  const double volume = std::pow(r0, D);
+  double moment = 0.0;
+  std::array<int, 3> i{};
+  for (i[0] = -reach; i[0] <= reach; ++i[0])
+    for (i[1] = -reach; i[1] <= reach; ++i[1])
+      for (i[2] = (D == 3 ? -reach : 0); i[2] <= (D == 3 ? reach : 0); ++i[2]) {
+        double r2 = 0.0;
+        for (int k = 0; k < D; ++k) r2 += i[k] * i[k] * r0 * r0;
+        if (r2 == 0.0) continue;
+        const double r = std::sqrt(r2);
+        moment += volume * (-kernel.gradient_factor(r)) * r2 * r2 / (r2 + eps2);
+      }
+  return D / moment;
+}
+
+template double laplacian_normalisation<2>(const Kernel<2>&, double, double);
+template double laplacian_normalisation<3>(const Kernel<3>&, double, double);
+template class Kernel<2>;
+template class Kernel<3>;
+
+}  // namespace fibresph

@@ -1,0 +1,67 @@
+#pragma once
+// SPH smoothing kernels with support radius 2h (VALIDATION.md section 6, "Kernels").
+#include <cmath>
+#include <string>
+
+#include "sim/vec.hpp"
+
+namespace fibresph {
+
+enum class KernelType { wendland_c2, cubic_spline };
+
+KernelType kernel_type_from_name(const std::string& name);  // throws std::invalid_argument
+const char* to_string(KernelType type);
+
+template <int D>
+class Kernel {
+ public:
+  Kernel(KernelType type, double h);
+
+  KernelType type() const { return type_; }
+  double h() const { return h_; }
+  double support() const { return 2.0 * h_; }
+
+  double value(double r) const {
+    const double q = r / h_;
+    if (q >= 2.0) return 0.0;
+    if (type_ == KernelType::wendland_c2) {
+      const double t = 1.0 - 0.5 * q;
+      return alpha_ * t * t * t * t * (2.0 * q + 1.0);
+    }
+    if (q < 1.0) return alpha_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    const double t = 2.0 - q;
+    return alpha_ * 0.25 * t * t * t;
+  }
+
+  // dW/dr divided by r, so that grad_a W_ab = gradient_factor(r) * (x_a - x_b).
+  double gradient_factor(double r) const {
+    const double q = r / h_;
+    if (q >= 2.0 || r <= 0.0) return 0.0;
+    double dw_dq;
+    if (type_ == KernelType::wendland_c2) {
+      const double t = 1.0 - 0.5 * q;
+      dw_dq = -5.0 * q * t * t * t;
+    } else if (q < 1.0) {
+      dw_dq = -3.0 * q + 2.25 * q * q;
+    } else {
+      const double t = 2.0 - q;
+      dw_dq = -0.75 * t * t;
+    }
+    return alpha_ * dw_dq / (h_ * r);
+  }
+
+ private:
+  KernelType type_;
+  double h_;
+  double alpha_;
+};
+
+// The SPH Laplacian sum_b 2 V_b (f_a - f_b)(-r.grad W) / (r^2 + eps^2) is exact for quadratic f only
+// when the second moment sum_b V_b (-r.grad W) r^2 / (r^2 + eps^2) equals D. On a lattice of spacing
+// r0 it misses by a few per cent (2.6 % for Wendland C2 at h = 1.3 r0, plus the eps^2 term): this
+// returns D over that lattice moment, the factor that makes the viscous and pressure Laplacians
+// exact on the initial lattice.
+template <int D>
+double laplacian_normalisation(const Kernel<D>& kernel, double r0, double eps2);
+
+}  // namespace fibresph

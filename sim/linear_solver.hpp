@@ -1,0 +1,46 @@
+#pragma once
+// Sparse symmetric positive-definite solvers, selectable by name (the PPE and the implicit viscous
+// system both are SPD). One virtual call per solve, never per particle.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/SparseCore>
+
+#include "sim/settings.hpp"
+
+namespace fibresph {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+struct SolveReport {
+  int iterations = 0;    // 1 for a direct solve
+  double residual = 0.0; // relative residual |Ax - b| / |b|
+  bool converged = false;
+};
+
+class LinearSolver {
+ public:
+  virtual ~LinearSolver() = default;
+  // Factorises (direct) or builds the preconditioner (Krylov) for a; a must outlive the solves.
+  // Returns false when a cannot be factorised (not positive definite).
+  virtual bool compute(const SparseMatrix& a) = 0;
+  // Solves with the last computed matrix, as often as needed; x holds the initial guess on entry
+  // (warm start for Krylov methods) and the solution on exit.
+  virtual SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
+};
+
+using LinearSolverFactory = std::function<std::unique_ptr<LinearSolver>(const LinearSolverSettings&)>;
+
+// The registry: one line per back-end.
+std::vector<std::string> linear_solver_names();
+std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& settings);
+
+std::unique_ptr<LinearSolver> make_cholmod_solver(const LinearSolverSettings& settings);
+std::unique_ptr<LinearSolver> make_cg_ichol_solver(const LinearSolverSettings& settings);
+std::unique_ptr<LinearSolver> make_cg_jacobi_solver(const LinearSolverSettings& settings);
+
+double relative_residual(const SparseMatrix& a, const Eigen::VectorXd& b, const Eigen::VectorXd& x);
+
+}  // namespace fibresph

@@ -1,0 +1,193 @@
+#include "sim/neighbours.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace fibresph {
+
+namespace {
+
+template <int D>
+struct CellGrid {
+  Vec<D> origin;
+  Vec<D> cell_size = Vec<D>::Ones();
+  std::array<int, D> dims{};
+  std::array<bool, D> periodic{};
+  std::vector<int> cell_start;  // size cells + 1
+  std::vector<int> sorted;      // particle indices ordered by cell
+
+  long cell_count() const {
+    long n = 1;
+    for (int k = 0; k < D; ++k) n *= dims[k];
+    return n;
+  }
+  std::array<int, D> coords(const Vec<D>& x) const {
+    std::array<int, D> c{};
+    for (int k = 0; k < D; ++k) {
+      int ck = static_cast<int>(std::floor((x[k] - origin[k]) / cell_size[k]));
+      if (periodic[k]) ck = ((ck % dims[k]) + dims[k]) % dims[k];
+      c[k] = std::clamp(ck, 0, dims[k] - 1);
+    }
+    return c;
+  }
+  long linear(const std::array<int, D>& c) const {
+    long id = 0;
+    for (int k = D - 1; k >= 0; --k) id = id * dims[k] + c[k];
+    return id;
+  }
+};
+
+template <int D>
+CellGrid<D> make_grid(const ParticleSet<D>& particles, const Domain<D>& domain, double support) {
+  CellGrid<D> grid;
+  grid.periodic = domain.periodic;
+  const int n = particles.size();
+  Vec<D> lo = domain.lower, hi = domain.upper;
+  if (n > 0) {
+    const Vec<D> pmin = particles.position.rowwise().minCoeff();
+    const Vec<D> pmax = particles.position.rowwise().maxCoeff();
+    for (int k = 0; k < D; ++k)
+      if (!domain.periodic[k]) {
+        lo[k] = std::min(lo[k], pmin[k]);
+        hi[k] = std::max(hi[k], pmax[k]);
+      }
+  }
+  grid.origin = lo;
+  double cells = 1.0;
+  for (int k = 0; k < D; ++k) {
+    const double length = hi[k] - lo[k];
+    if (!std::isfinite(length)) throw std::runtime_error("neighbour search: non-finite particle position");
+    if (domain.periodic[k]) {
+      // A whole number of cells, each at least one support wide, tiles the period exactly.
+      grid.dims[k] = static_cast<int>(std::floor(length / support));
+      if (grid.dims[k] < 1)
+        throw std::runtime_error("neighbour search: periodic length shorter than the kernel support");
+      grid.cell_size[k] = length / grid.dims[k];
+    } else {
+      grid.dims[k] = static_cast<int>(std::floor(length / support)) + 1;
+      grid.cell_size[k] = support;
+    }
+    cells *= grid.dims[k];
+  }
+  if (cells > 4.0e8) throw std::runtime_error("neighbour search: particles spread over too many cells");
+  const long ncell = grid.cell_count();
+  std::vector<long> cell_of(n);
+  grid.cell_start.assign(ncell + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    cell_of[i] = grid.linear(grid.coords(particles.position.col(i)));
+    ++grid.cell_start[cell_of[i] + 1];
+  }
+  for (long c = 0; c < ncell; ++c) grid.cell_start[c + 1] += grid.cell_start[c];
+  grid.sorted.resize(n);
+  std::vector<int> fill(grid.cell_start.begin(), grid.cell_start.end() - 1);
+  for (int i = 0; i < n; ++i) grid.sorted[fill[cell_of[i]]++] = i;
+  return grid;
+}
+
+// Calls visit(b) for every particle in the 3^D cells around x (each cell once, also when a periodic
+// axis has fewer than three cells).
+template <int D, class Visit>
+void for_each_candidate(const CellGrid<D>& grid, const Vec<D>& x, Visit&& visit) {
+  const auto centre = grid.coords(x);
+  std::array<std::array<int, 3>, D> axis_cells{};
+  std::array<int, D> axis_count{};
+  for (int k = 0; k < D; ++k) {
+    int count = 0;
+    for (int o = -1; o <= 1; ++o) {
+      int c = centre[k] + o;
+      if (grid.periodic[k]) {
+        c = ((c % grid.dims[k]) + grid.dims[k]) % grid.dims[k];
+      } else if (c < 0 || c >= grid.dims[k]) {
+        continue;
+      }
+      bool seen = false;
+      for (int s = 0; s < count; ++s) seen = seen || axis_cells[k][s] == c;
+      if (!seen) axis_cells[k][count++] = c;
+    }
+    axis_count[k] = count;
+  }
+  std::array<int, D> pick{};
+  while (true) {
+    std::array<int, D> c{};
+    for (int k = 0; k < D; ++k) c[k] = axis_cells[k][pick[k]];
+    const long id = grid.linear(c);
+    for (int s = grid.cell_start[id]; s < grid.cell_start[id + 1]; ++s) visit(grid.sorted[s]);
+    int k = 0;
+    while (k < D && ++pick[k] == axis_count[k]) pick[k++] = 0;
+    if (k == D) break;
+  }
+}
+
+}  // namespace
+
+template <int D>
+void NeighbourList<D>::build(const ParticleSet<D>& particles, const Domain<D>& domain,
+                             const Kernel<D>& kernel) {
+  const double support = kernel.support();
+  const double support2 = support * support;
+  const auto grid = make_grid(particles, domain, support);
+  const int rows = particles.fluid_count;
+
+  std::vector<int> count(rows, 0);
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < rows; ++a) {
+    const Vec<D> xa = particles.position.col(a);
+    int c = 0;
+    for_each_candidate(grid, xa, [&](int b) {
+      if (b != a && domain.displacement(xa, particles.position.col(b)).squaredNorm() < support2) ++c;
+    });
+    count[a] = c;
+  }
+  offset_.assign(rows + 1, 0);
+  for (int a = 0; a < rows; ++a) offset_[a + 1] = offset_[a] + count[a];
+  const int pairs = offset_[rows];
+  index_.resize(pairs);
+  r_.resize(D, pairs);
+  distance_.resize(pairs);
+  w_.resize(pairs);
+  f_.resize(pairs);
+
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < rows; ++a) {
+    const Vec<D> xa = particles.position.col(a);
+    int p = offset_[a];
+    for_each_candidate(grid, xa, [&](int b) {
+      if (b == a) return;
+      const Vec<D> d = domain.displacement(xa, particles.position.col(b));
+      const double r2 = d.squaredNorm();
+      if (r2 >= support2) return;
+      const double r = std::sqrt(r2);
+      index_[p] = b;
+      r_.col(p) = d;
+      distance_[p] = r;
+      w_[p] = kernel.value(r);
+      f_[p] = kernel.gradient_factor(r);
+      ++p;
+    });
+  }
+}
+
+template <int D>
+void NeighbourList<D>::refresh_geometry(const ParticleSet<D>& particles, const Domain<D>& domain,
+                                        const Kernel<D>& kernel) {
+  const int rows = this->rows();
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < rows; ++a) {
+    const Vec<D> xa = particles.position.col(a);
+    for (int p = offset_[a]; p < offset_[a + 1]; ++p) {
+      const Vec<D> d = domain.displacement(xa, particles.position.col(index_[p]));
+      const double r = d.norm();
+      r_.col(p) = d;
+      distance_[p] = r;
+      w_[p] = kernel.value(r);
+      f_[p] = kernel.gradient_factor(r);
+    }
+  }
+}
+
+template class NeighbourList<2>;
+template class NeighbourList<3>;
+
+}  // namespace fibresph

@@ -1,0 +1,49 @@
+#pragma once
+// Structure-of-arrays particle store. Fluid particles come first ([0, fluid_count)), then the
+// rigid boundary particles (wall layer and dummy layers), which never move.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim/vec.hpp"
+
+namespace fibresph {
+
+enum class ParticleKind : std::uint8_t { fluid = 0, wall = 1, dummy = 2, fibre = 3 };
+
+const char* to_string(ParticleKind kind);
+
+template <int D>
+struct ParticleSet {
+  // Every particle.
+  VecArray<D> position;
+  VecArray<D> velocity;
+  Eigen::VectorXd mass;
+  Eigen::VectorXd density;  // constant in the projection method (paper eq. 9)
+  Eigen::VectorXd pressure;
+  std::vector<ParticleKind> kind;
+
+  // Fluid particles only (size fluid_count); filled by the stepper.
+  Eigen::VectorXd shear_rate;           // gd = sqrt(2 D:D)
+  Eigen::VectorXd effective_viscosity;  // mu(gd)
+  std::vector<std::uint8_t> free_surface;
+  VecArray<D> pressure_gradient;  // grad p of the last projection, carried by the incremental scheme
+
+  // Boundary particles only (indexed by particle index - fluid_count).
+  VecArray<D> wall_normal;      // unit normal of the wall surface, pointing into the fluid
+  Eigen::VectorXd wall_depth;   // distance of the particle behind the wall surface
+  std::vector<int> wall_index;  // which wall of the scene the particle belongs to
+
+  int fluid_count = 0;
+
+  int size() const { return static_cast<int>(kind.size()); }
+  int boundary_count() const { return size() - fluid_count; }
+  bool is_fluid(int i) const { return i < fluid_count; }
+
+  // Allocates the per-fluid arrays once the particle counts are final.
+  void finalise();
+};
+
+}  // namespace fibresph

@@ -1,0 +1,201 @@
+#include "sim/pressure.hpp"
+
+#include <limits>
+
+namespace fibresph {
+
+template <int D>
+PressureProjection<D>::PressureProjection(const SimulationSettings<D>& settings)
+    : settings_(settings),
+      eps2_(0.01 * settings.h() * settings.h()),
+      normalisation_(laplacian_normalisation(Kernel<D>(settings.kernel, settings.h()), settings.r0, eps2_)),
+      solver_(make_linear_solver(settings.pressure_solver)) {}
+
+template <int D>
+Vec<D> PressureProjection<D>::solved_gradient(int a, const ParticleSet<D>& particles,
+                                              const NeighbourList<D>& neighbours,
+                                              const KernelCorrection<D>& correction,
+                                              const WallModel<D>& walls, const Eigen::VectorXd& volume,
+                                              double dt, const VecArray<D>& u_star) const {
+  const int n = particles.fluid_count;
+  const Vec<D> ua = u_star.col(a);
+  const double rho = particles.density[a];
+  const double fa = field_[a];
+  Vec<D> sum = Vec<D>::Zero();
+  for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
+    const int b = neighbours.neighbour(p);
+    const double df = b < n ? field_[b] - fa
+                            : walls.pressure_difference(b, neighbours.r(p), ua, rho, settings_.gravity, dt,
+                                                        increment_);
+    sum += volume[b] * df * neighbours.grad_w(p);
+  }
+  return correction.matrix[a] * sum;
+}
+
+template <int D>
+PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
+                                            const KernelCorrection<D>& correction,
+                                            const WallModel<D>& walls, const Eigen::VectorXd& volume,
+                                            double dt, const VecArray<D>& u_star, bool increment) {
+  PressureReport report;
+  increment_ = increment;
+  const int n = particles.fluid_count;
+  unknown_.assign(n, -1);
+  field_.resize(n);
+  int unknowns = 0;
+  bool any_dirichlet = false;
+  for (int a = 0; a < n; ++a) {
+    if (particles.free_surface[a]) {
+      any_dirichlet = true;
+      field_[a] = increment ? -particles.pressure[a] : 0.0;  // p = 0 on the free surface
+    } else {
+      unknown_[a] = unknowns++;
+      field_[a] = 0.0;
+    }
+  }
+  if (!any_dirichlet && n > 0) {
+    // Pure Neumann problem: fix the pressure level at one particle.
+    unknown_[0] = -1;
+    field_[0] = increment ? 0.0 : particles.pressure[0];
+    for (int a = 1; a < n; ++a) unknown_[a] -= 1;
+    --unknowns;
+  }
+  report.unknowns = unknowns;
+  std::vector<int> start(n + 1, 0);
+  for (int a = 0; a < n; ++a) {
+    int entries = 0;
+    if (unknown_[a] >= 0) {
+      entries = 1;
+      for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
+        const int b = neighbours.neighbour(p);
+        entries += b < n && unknown_[b] >= 0;
+      }
+    }
+    start[a + 1] = start[a] + entries;
+  }
+  triplets_.resize(start[n]);
+  base_rhs_.resize(unknowns);
+  solution_.resize(unknowns);
+  truncation_.resize(D, unknowns);
+
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    const int row = unknown_[a];
+    if (row < 0) continue;
+    const Vec<D> ua = u_star.col(a);
+    const double rho = particles.density[a];
+    double diagonal = 0.0, rhs = 0.0, divergence = 0.0;
+    Vec<D> truncation = Vec<D>::Zero();
+    int t = start[a] + 1;
+    for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
+      const int b = neighbours.neighbour(p);
+      const double r2 = neighbours.distance(p) * neighbours.distance(p);
+      const double c = normalisation_ * volume[a] * 2.0 * volume[b] * (-neighbours.f(p)) * r2 / (r2 + eps2_);
+      truncation += c * neighbours.r(p);
+      if (b < n) {
+        // Boundary neighbours carry a's own u* in the divergence: their share is the Neumann term.
+        divergence += volume[b] * (u_star.col(b) - ua).dot(correction.corrected_gradient(a, p, neighbours));
+        diagonal += c;
+        if (unknown_[b] >= 0)
+          triplets_[t++] = {row, unknown_[b], -c};
+        else
+          rhs += c * field_[b];  // known Dirichlet value
+      } else {
+        rhs += c * walls.pressure_difference(b, neighbours.r(p), ua, rho, settings_.gravity, dt, increment);
+      }
+    }
+    triplets_[start[a]] = {row, row, diagonal};
+    base_rhs_[row] = rhs - volume[a] * rho / dt * divergence;
+    truncation_.col(row) = truncation;
+    solution_[row] = increment ? 0.0 : particles.pressure[a];
+  }
+  matrix_.resize(unknowns, unknowns);
+  matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+  if (unknowns > 0 && !solver_->compute(matrix_)) {
+    report.converged = false;
+    report.residual = std::numeric_limits<double>::quiet_NaN();
+    return report;
+  }
+
+  auto scatter = [&] {
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a)
+      if (unknown_[a] >= 0) field_[a] = solution_[unknown_[a]];
+  };
+  rhs_ = base_rhs_;
+  const int sweeps = unknowns == 0 ? 0 : settings_.laplacian_correction ? 1 + settings_.laplacian_sweeps : 1;
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    if (sweep > 0) {
+      // Deferred correction: rhs = base + s_a . grad p_a from the previous sweep.
+#pragma omp parallel for schedule(static)
+      for (int a = 0; a < n; ++a) {
+        const int row = unknown_[a];
+        if (row < 0) continue;
+        rhs_[row] = base_rhs_[row] + truncation_.col(row).dot(solved_gradient(a, particles, neighbours, correction,
+                                                                              walls, volume, dt, u_star));
+      }
+      previous_ = solution_;
+    }
+    const SolveReport solve = solver_->solve(rhs_, solution_);
+    report.iterations += solve.iterations;
+    report.residual = solve.residual;
+    report.converged = solve.converged;
+    report.sweeps = sweep + 1;
+    scatter();
+    if (!solve.converged) break;
+    if (sweep > 0) {
+      const double scale = std::max(solution_.cwiseAbs().maxCoeff(), 1e-300);
+      if ((solution_ - previous_).cwiseAbs().maxCoeff() <= settings_.laplacian_tolerance * scale) break;
+    }
+  }
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) particles.pressure[a] = increment ? particles.pressure[a] + field_[a] : field_[a];
+  return report;
+}
+
+template <int D>
+void PressureProjection<D>::correct(ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
+                                    const KernelCorrection<D>& correction, const WallModel<D>& walls,
+                                    const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star) {
+  const int n = particles.fluid_count;
+  VecArray<D> gradient(D, n);
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a)
+    gradient.col(a) = solved_gradient(a, particles, neighbours, correction, walls, volume, dt, u_star);
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a)
+    particles.velocity.col(a) = u_star.col(a) - dt / particles.density[a] * gradient.col(a);
+  if (!increment_) {
+    particles.pressure_gradient = gradient;
+    return;
+  }
+  // grad p_n+1 for the next predictor, from the pressure field itself (not accumulated, so that a
+  // particle that loses its neighbours, a splash, carries no stale pressure force). Wall ghosts:
+  // hydrostatic along the wall, the normal derivative this step enforced across it.
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    const Vec<D> normal_gradient = particles.pressure_gradient.col(a) + gradient.col(a);
+    const double pa = particles.pressure[a];
+    Vec<D> sum = Vec<D>::Zero();
+    for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
+      const int b = neighbours.neighbour(p);
+      double dp;
+      if (b < n) {
+        dp = particles.pressure[b] - pa;
+      } else {
+        const Vec<D> nb = walls.normal(b);
+        const Vec<D> r_ba = -neighbours.r(p);
+        const double along = nb.dot(r_ba);
+        dp = particles.density[a] * settings_.gravity.dot(r_ba - along * nb) + normal_gradient.dot(nb) * along;
+      }
+      sum += volume[b] * dp * neighbours.grad_w(p);
+    }
+    gradient.col(a) = correction.matrix[a] * sum;
+  }
+  particles.pressure_gradient = gradient;
+}
+
+template class PressureProjection<2>;
+template class PressureProjection<3>;
+
+}  // namespace fibresph

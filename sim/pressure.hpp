@@ -1,0 +1,69 @@
+#pragma once
+// Pressure projection, paper eqs. 9-10.
+//   PPE (eq. 9):  lap p_a = rho_a / dt  div u*_a,  with the Shao & Lo (2003) Laplacian
+//     lap p_a = sum_b 2 V_b (p_a - p_b) (r_ab . grad_a W_ab) / (r_ab^2 + 0.01 h^2),
+//   p = 0 on free-surface particles (Dirichlet), wall ghosts from WallModel (Neumann). Unknowns are
+//   the fluid particles off the surface; rows are scaled by V_a so the matrix is symmetric positive
+//   definite. A scene with no free surface (a closed or periodic box) pins one particle to p = 0.
+//   Where the support is truncated (near the free surface) that Laplacian is not exact for linear
+//   fields, which lifts the surface of a tank at rest. The consistent form (Fatehi & Manzari 2011)
+//     lap p_a = sum_b c_ab (p_a - p_b - r_ab . grad p_a),  c_ab = 2 V_b (-r_ab . grad_a W_ab) / (r^2 + eps^2)
+//   adds -s_a . grad p_a, s_a = sum_b c_ab r_ab (zero in a full, symmetric support). It is applied
+//   as a deferred correction with grad p_a from the previous sweep, so the matrix stays the SPD
+//   Shao & Lo matrix (factorised once per step) and the sweeps converge to the consistent solution.
+//   Corrector (eq. 10): u = u* - dt / rho grad p, with the kernel-corrected gradient.
+#include <memory>
+#include <vector>
+
+#include "sim/kinematics.hpp"
+#include "sim/linear_solver.hpp"
+#include "sim/neighbours.hpp"
+#include "sim/settings.hpp"
+
+namespace fibresph {
+
+struct PressureReport {
+  int iterations = 0;
+  double residual = 0.0;
+  bool converged = true;
+  int unknowns = 0;
+  int sweeps = 0;  // solves with the same matrix (1 + Laplacian-correction sweeps)
+};
+
+template <int D>
+class PressureProjection {
+ public:
+  explicit PressureProjection(const SimulationSettings<D>& settings);
+
+  // Sets particles.pressure on fluid particles; needs particles.free_surface. With increment the
+  // unknown is p_n+1 - p_n (Dirichlet -p_n on the surface), otherwise p_n+1.
+  PressureReport solve(ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
+                       const KernelCorrection<D>& correction, const WallModel<D>& walls,
+                       const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star, bool increment);
+
+  // particles.velocity = u* - dt / rho grad(solved pressure) on fluid particles, and
+  // particles.pressure_gradient updated to grad p_n+1.
+  void correct(ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
+               const KernelCorrection<D>& correction, const WallModel<D>& walls,
+               const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star);
+
+ private:
+  // Kernel-corrected gradient of the solved field (p, or the increment) at fluid particle a.
+  Vec<D> solved_gradient(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
+                         const KernelCorrection<D>& correction, const WallModel<D>& walls,
+                         const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star) const;
+
+  const SimulationSettings<D>& settings_;
+  double eps2_;
+  double normalisation_;  // laplacian_normalisation() of the kernel
+  std::unique_ptr<LinearSolver> solver_;
+  std::vector<int> unknown_;  // fluid particle -> unknown index, -1 for Dirichlet
+  bool increment_ = false;
+  Eigen::VectorXd field_;     // the solved field per fluid particle (p, or its increment)
+  std::vector<Eigen::Triplet<double>> triplets_;
+  SparseMatrix matrix_;
+  Eigen::VectorXd rhs_, base_rhs_, solution_, previous_;
+  VecArray<D> truncation_;  // s_a per unknown row
+};
+
+}  // namespace fibresph

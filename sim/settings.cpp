@@ -1,0 +1,40 @@
+#include "sim/settings.hpp"
+
+#include <stdexcept>
+
+namespace fibresph {
+
+WallCondition wall_condition_from_name(const std::string& name) {
+  if (name == "no_slip") return WallCondition::no_slip;
+  if (name == "free_slip") return WallCondition::free_slip;
+  throw std::invalid_argument("unknown wall condition '" + name + "'");
+}
+const char* to_string(WallCondition condition) {
+  return condition == WallCondition::no_slip ? "no_slip" : "free_slip";
+}
+
+ViscosityScheme viscosity_scheme_from_name(const std::string& name) {
+  if (name == "implicit") return ViscosityScheme::implicit;
+  if (name == "explicit") return ViscosityScheme::explicit_;
+  throw std::invalid_argument("unknown viscosity scheme '" + name + "'");
+}
+const char* to_string(ViscosityScheme scheme) {
+  return scheme == ViscosityScheme::implicit ? "implicit" : "explicit";
+}
+
+PairMean pair_mean_from_name(const std::string& name) {
+  if (name == "arithmetic") return PairMean::arithmetic;
+  if (name == "harmonic") return PairMean::harmonic;
+  if (name == "midpoint") return PairMean::midpoint;
+  throw std::invalid_argument("unknown pair mean '" + name + "'");
+}
+const char* to_string(PairMean mean) {
+  switch (mean) {
+    case PairMean::arithmetic: return "arithmetic";
+    case PairMean::harmonic: return "harmonic";
+    case PairMean::midpoint: return "midpoint";
+  }
+  return "unknown";
+}
+
+}  // namespace fibresph

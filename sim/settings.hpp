@@ -1,0 +1,93 @@
+#pragma once
+// Everything the solver needs to know about a scene, as plain values. io/scene fills it from the
+// scene file; sim/ never reads files.
+#include <string>
+#include <vector>
+
+#include "sim/domain.hpp"
+#include "sim/kernel.hpp"
+#include "sim/rheology.hpp"
+#include "sim/vec.hpp"
+
+namespace fibresph {
+
+enum class WallCondition { no_slip, free_slip };
+WallCondition wall_condition_from_name(const std::string& name);  // throws std::invalid_argument
+const char* to_string(WallCondition condition);
+
+enum class ViscosityScheme { implicit, explicit_ };
+ViscosityScheme viscosity_scheme_from_name(const std::string& name);
+const char* to_string(ViscosityScheme scheme);
+
+// How the viscosity of a particle pair is averaged in the viscous operator (VALIDATION.md 6).
+// midpoint: mu of the mean shear rate of the pair (the face value of a finite-volume flux).
+enum class PairMean { arithmetic, harmonic, midpoint };
+PairMean pair_mean_from_name(const std::string& name);
+const char* to_string(PairMean mean);
+
+struct LinearSolverSettings {
+  std::string method = "cg_ichol";  // one of linear_solver_names()
+  double tolerance = 1e-8;          // relative residual |Ax - b| / |b|
+  int max_iterations = 1000;
+};
+
+template <int D>
+struct WallSettings {
+  std::string name;
+  WallCondition condition = WallCondition::no_slip;
+  Vec<D> velocity = Vec<D>::Zero();  // tangential motion of a rigid wall (a lid, a belt) [m/s]
+};
+
+template <int D>
+struct SimulationSettings {
+  Domain<D> domain;
+  Vec<D> gravity = Vec<D>::Zero();  // body force per unit mass [m/s^2]
+  double r0 = 0.01;                 // initial particle spacing [m]
+
+  KernelType kernel = KernelType::wendland_c2;
+  double h_over_r0 = 1.3;
+  bool gradient_correction = true;
+
+  double density = 1000.0;  // [kg/m^3]
+  Rheology rheology;
+
+  ViscosityScheme viscosity_scheme = ViscosityScheme::implicit;
+  LinearSolverSettings viscosity_solver{"cg_ichol", 1e-8, 1000};
+  int picard_iterations = 1;  // 1 = viscosity lagged from the previous step
+  double picard_tolerance = 1e-3;
+  PairMean pair_mean = PairMean::harmonic;
+
+  LinearSolverSettings pressure_solver{"cg_ichol", 1e-8, 2000};
+  // Incremental pressure correction: the predictor carries -grad p_n / rho and the PPE solves for
+  // the increment, so a fluid at rest is not sheared by a no-slip wall between predictor and
+  // corrector. false = the paper's plain scheme (eq. 5 without pressure).
+  bool incremental_pressure = false;
+  // Deferred correction that makes the PPE Laplacian exact for linear pressure fields where the
+  // support is truncated (free surface): sweeps of the same SPD matrix, see pressure.hpp.
+  bool laplacian_correction = true;
+  int laplacian_sweeps = 20;
+  double laplacian_tolerance = 1e-6;  // relative change of p between sweeps
+  double free_surface_threshold = 0.0;  // div r below this marks a free-surface particle; 0 = 1.5 (2D) / 2.4 (3D)
+
+  bool shifting = false;
+  double shifting_coefficient = 2.0;  // A in D = A h |u| dt (Lind et al. 2012)
+  double shifting_max = 0.2;          // cap on |dr| as a fraction of r0
+
+  double end_time = 1.0;
+  double alpha1 = 0.1;        // CFL coefficient, paper eq. 12
+  double alpha2 = 0.1;        // viscous coefficient, paper eq. 12 (explicit viscosity only)
+  double force_coefficient = 0.25;  // dt <= c sqrt(h / |g|), needed while V_max = 0
+  double fixed_dt = 0.0;      // > 0: constant time step
+  double max_dt = 0.0;        // > 0: upper bound on the adaptive step
+
+  double output_interval = 0.1;
+
+  std::vector<WallSettings<D>> walls;
+
+  double h() const { return h_over_r0 * r0; }
+  double surface_threshold() const {
+    return free_surface_threshold > 0.0 ? free_surface_threshold : (D == 2 ? 1.5 : 2.4);
+  }
+};
+
+}  // namespace fibresph

@@ -1,0 +1,45 @@
+#include "sim/shifting.hpp"
+
+namespace fibresph {
+
+template <int D>
+void shift_particles(ParticleSet<D>& particles, NeighbourList<D>& neighbours,
+                     const SimulationSettings<D>& settings, const Kernel<D>& kernel,
+                     const Eigen::VectorXd& volume, const std::vector<Mat<D>>& velocity_gradient,
+                     double dt) {
+  const int n = particles.fluid_count;
+  neighbours.refresh_geometry(particles, settings.domain, kernel);
+  const double cap = settings.shifting_max * settings.r0;
+  const double h = settings.h();
+  const bool with_gradient = velocity_gradient.size() == static_cast<std::size_t>(n);
+  VecArray<D> shift = VecArray<D>::Zero(D, n);
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    if (settings.rheology.unyielded(particles.shear_rate[a])) continue;
+    Vec<D> grad_c = Vec<D>::Zero();
+    for (int p = neighbours.begin(a); p < neighbours.end(a); ++p)
+      grad_c += volume[neighbours.neighbour(p)] * neighbours.grad_w(p);
+    const double diffusivity = settings.shifting_coefficient * h * particles.velocity.col(a).norm() * dt;
+    Vec<D> dr = -diffusivity * grad_c;
+    if (particles.free_surface[a] && grad_c.squaredNorm() > 0.0) {
+      const Vec<D> normal = grad_c.normalized();
+      dr -= dr.dot(normal) * normal;
+    }
+    const double length = dr.norm();
+    if (length > cap) dr *= cap / length;
+    shift.col(a) = dr;
+  }
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    particles.position.col(a) += shift.col(a);
+    settings.domain.wrap(particles.position.col(a));
+    if (with_gradient) particles.velocity.col(a) += velocity_gradient[a] * shift.col(a);
+  }
+}
+
+template void shift_particles<2>(ParticleSet<2>&, NeighbourList<2>&, const SimulationSettings<2>&,
+                                 const Kernel<2>&, const Eigen::VectorXd&, const std::vector<Mat<2>>&, double);
+template void shift_particles<3>(ParticleSet<3>&, NeighbourList<3>&, const SimulationSettings<3>&,
+                                 const Kernel<3>&, const Eigen::VectorXd&, const std::vector<Mat<3>>&, double);
+
+}  // namespace fibresph

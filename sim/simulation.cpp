@@ -1,0 +1,95 @@
+#include "sim/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fibresph {
+
+template <int D>
+Simulation<D>::Simulation(SimulationSettings<D> settings, ParticleSet<D> particles)
+    : settings_(std::move(settings)), particles_(std::move(particles)), stepper_(settings_, particles_) {}
+
+template <int D>
+void Simulation<D>::fill_record(const StepReport& report) {
+  const int n = particles_.fluid_count;
+  record_.time = time_;
+  record_.step = step_;
+  record_.dt = report.dt;
+  double energy = 0.0, max_speed = 0.0;
+  for (int a = 0; a < n; ++a) {
+    const double v2 = particles_.velocity.col(a).squaredNorm();
+    energy += 0.5 * particles_.mass[a] * v2;
+    max_speed = std::max(max_speed, v2);
+  }
+  record_.kinetic_energy = energy;
+  record_.max_speed = std::sqrt(max_speed);
+  record_.ppe_iterations = report.pressure.iterations;
+  record_.ppe_residual = report.pressure.residual;
+  record_.viscous_iterations = report.viscous.iterations;
+  record_.free_surface_count = report.free_surface_count;
+  record_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+}
+
+template <int D>
+StepRecord Simulation<D>::take_step(double max_dt) {
+  StepReport report;
+  try {
+    report = stepper_.step(max_dt);
+  } catch (const std::exception& error) {
+    throw InstabilityError(step_ + 1, time_, "step failed", {}, error.what());
+  }
+  time_ += report.dt;
+  ++step_;
+  check_step(particles_, settings_, report, step_, time_);
+  fill_record(report);
+  return record_;
+}
+
+template <int D>
+void Simulation<D>::advance(double until) {
+  while (time_ < until * (1.0 - 1e-12)) take_step(until - time_);
+}
+
+template <int D>
+void Simulation<D>::run(SimulationObserver<D>& observer) {
+  const double end = settings_.end_time;
+  const double interval = settings_.output_interval;
+  stepper_.refresh_diagnostics();
+  fill_record(StepReport{});
+  observer.on_frame(particles_, record_, false);
+  long frame = 1;
+  double next_frame = std::min(end, interval);
+
+  VecArray<D> good_position, good_velocity;
+  Eigen::VectorXd good_pressure;
+  StepRecord good_record = record_;
+  while (time_ < end * (1.0 - 1e-12)) {
+    good_position = particles_.position;
+    good_velocity = particles_.velocity;
+    good_pressure = particles_.pressure;
+    good_record = record_;
+    try {
+      take_step(next_frame - time_);
+    } catch (const std::exception&) {
+      particles_.position = good_position;
+      particles_.velocity = good_velocity;
+      particles_.pressure = good_pressure;
+      time_ = good_record.time;
+      stepper_.refresh_diagnostics();
+      observer.on_frame(particles_, good_record, true);
+      throw;
+    }
+    observer.on_step(record_);
+    if (time_ >= next_frame * (1.0 - 1e-12)) {
+      stepper_.refresh_diagnostics();
+      observer.on_frame(particles_, record_, false);
+      ++frame;
+      next_frame = std::min(end, frame * interval);
+    }
+  }
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace fibresph

@@ -1,0 +1,66 @@
+#pragma once
+// The time loop: steps, guards, and the output cadence. Output goes through an observer, so sim/
+// knows nothing of file formats.
+#include <chrono>
+
+#include "sim/guards.hpp"
+#include "sim/stepper.hpp"
+
+namespace fibresph {
+
+struct StepRecord {
+  double time = 0.0;
+  long step = 0;
+  double dt = 0.0;
+  double kinetic_energy = 0.0;  // of the fluid [J, or J/m in 2D]
+  double max_speed = 0.0;
+  int ppe_iterations = 0;
+  double ppe_residual = 0.0;
+  int viscous_iterations = 0;
+  int free_surface_count = 0;
+  double wall_seconds = 0.0;
+};
+
+template <int D>
+class SimulationObserver {
+ public:
+  virtual ~SimulationObserver() = default;
+  virtual void on_step(const StepRecord&) {}
+  // last_good: the frame is the state before a step that went unstable.
+  virtual void on_frame(const ParticleSet<D>&, const StepRecord&, bool last_good) { (void)last_good; }
+};
+
+template <int D>
+class Simulation {
+ public:
+  Simulation(SimulationSettings<D> settings, ParticleSet<D> particles);
+
+  // Runs to settings.end_time. Throws InstabilityError after handing the last good state to
+  // on_frame.
+  void run(SimulationObserver<D>& observer);
+
+  // Advances until time >= until without output (tests drive the loop this way).
+  void advance(double until);
+
+  const ParticleSet<D>& particles() const { return particles_; }
+  ParticleSet<D>& particles() { return particles_; }
+  const SimulationSettings<D>& settings() const { return settings_; }
+  Stepper<D>& stepper() { return stepper_; }
+  double time() const { return time_; }
+  long step_count() const { return step_; }
+  const StepRecord& last_record() const { return record_; }
+
+ private:
+  StepRecord take_step(double max_dt);
+  void fill_record(const StepReport& report);
+
+  SimulationSettings<D> settings_;
+  ParticleSet<D> particles_;
+  Stepper<D> stepper_;
+  double time_ = 0.0;
+  long step_ = 0;
+  StepRecord record_;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace fibresph

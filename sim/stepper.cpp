@@ -1,0 +1,117 @@
+#include "sim/stepper.hpp"
+
+#include <algorithm>
+
+#include "sim/shifting.hpp"
+
+namespace fibresph {
+
+template <int D>
+Stepper<D>::Stepper(const SimulationSettings<D>& settings, ParticleSet<D>& particles)
+    : settings_(settings),
+      particles_(particles),
+      kernel_(settings.kernel, settings.h()),
+      walls_(particles, settings.walls, settings.r0),
+      viscous_(settings),
+      pressure_(settings) {
+  volume_ = particles.mass.cwiseQuotient(particles.density);
+  particles_.effective_viscosity.setConstant(settings.rheology.effective_viscosity(0.0));
+}
+
+template <int D>
+void Stepper<D>::prepare() {
+  neighbours_.build(particles_, settings_.domain, kernel_);
+  correction_.compute(neighbours_, volume_, settings_.gradient_correction);
+  const double threshold = settings_.surface_threshold();
+  int surface = 0;
+  for (int a = 0; a < particles_.fluid_count; ++a) {
+    particles_.free_surface[a] = correction_.position_divergence[a] < threshold;
+    surface += particles_.free_surface[a];
+  }
+  free_surface_count_ = surface;
+}
+
+template <int D>
+void Stepper<D>::update_rheology() {
+  velocity_gradient(neighbours_, correction_, walls_, volume_, particles_.fluid_count, particles_.velocity,
+                    gradient_);
+  const auto& law = settings_.rheology;
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < particles_.fluid_count; ++a) {
+    particles_.shear_rate[a] = shear_rate(gradient_[a]);
+    particles_.effective_viscosity[a] = law.effective_viscosity(particles_.shear_rate[a]);
+  }
+}
+
+template <int D>
+void Stepper<D>::initialise_pressure() {
+  pressure_initialised_ = true;
+  if (!settings_.incremental_pressure) return;
+  prepare();
+  const int n = particles_.fluid_count;
+  const double max_speed = n > 0 ? particles_.velocity.leftCols(n).colwise().norm().maxCoeff() : 0.0;
+  const double dt = time_step(settings_, max_speed, settings_.rheology.max_viscosity()).dt;
+  const VecArray<D> velocity = particles_.velocity;
+  u_star_ = particles_.velocity;
+  for (int a = 0; a < n; ++a) u_star_.col(a) += dt * settings_.gravity;
+  pressure_.solve(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_, false);
+  pressure_.correct(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_);
+  particles_.velocity = velocity;
+}
+
+template <int D>
+StepReport Stepper<D>::step(double max_dt) {
+  StepReport report;
+  if (!pressure_initialised_) initialise_pressure();
+  prepare();
+  report.free_surface_count = free_surface_count_;
+  // A Newtonian scene needs no velocity gradient, unless shifting carries velocities along.
+  if (!settings_.rheology.is_newtonian() || settings_.shifting) update_rheology();
+
+  const int n = particles_.fluid_count;
+  const double max_speed = n > 0 ? particles_.velocity.leftCols(n).colwise().norm().maxCoeff() : 0.0;
+  const double max_mu = n > 0 ? particles_.effective_viscosity.maxCoeff() : 0.0;
+  report.limits = time_step(settings_, max_speed, max_mu);
+  const double dt = std::min(report.limits.dt, max_dt);
+  report.dt = dt;
+
+  report.viscous = viscous_.predict(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_, gradient_);
+  report.pressure = pressure_.solve(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_,
+                                    settings_.incremental_pressure);
+  pressure_.correct(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_);
+
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    particles_.position.col(a) += dt * particles_.velocity.col(a);
+    settings_.domain.wrap(particles_.position.col(a));
+  }
+  if (settings_.shifting) shift_particles(particles_, neighbours_, settings_, kernel_, volume_, gradient_, dt);
+  return report;
+}
+
+template <int D>
+void Stepper<D>::refresh_diagnostics() {
+  prepare();
+  update_rheology();
+  // Boundary particles show the Shepard mean of the hydrostatic ghost pressures of their fluid
+  // neighbours (the value the fluid sees, without the dynamic normal part).
+  const int n = particles_.fluid_count;
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(particles_.boundary_count());
+  Eigen::VectorXd weight = Eigen::VectorXd::Zero(particles_.boundary_count());
+  for (int a = 0; a < n; ++a)
+    for (int p = neighbours_.begin(a); p < neighbours_.end(a); ++p) {
+      const int b = neighbours_.neighbour(p);
+      if (b < n) continue;
+      const double ghost =
+          particles_.pressure[a] - particles_.density[a] * settings_.gravity.dot(neighbours_.r(p));
+      sum[b - n] += neighbours_.w(p) * ghost;
+      weight[b - n] += neighbours_.w(p);
+    }
+  for (int k = 0; k < particles_.boundary_count(); ++k)
+    particles_.pressure[n + k] = weight[k] > 0.0 ? sum[k] / weight[k] : 0.0;
+}
+
+template class Stepper<2>;
+template class Stepper<3>;
+
+}  // namespace fibresph

@@ -1,0 +1,64 @@
+#pragma once
+// One projection step, in the order of the paper's section 2.2:
+//   neighbours -> kernel correction, free surface -> rheology (mu from gd) -> time step (eq. 12)
+//   -> viscous predictor (eq. 5) -> PPE (eq. 9) -> corrector (eq. 10) -> positions (eq. 11)
+//   -> particle shifting.
+#include <vector>
+
+#include "sim/kinematics.hpp"
+#include "sim/neighbours.hpp"
+#include "sim/pressure.hpp"
+#include "sim/settings.hpp"
+#include "sim/time_step.hpp"
+#include "sim/viscosity.hpp"
+#include "sim/walls.hpp"
+
+namespace fibresph {
+
+struct StepReport {
+  double dt = 0.0;
+  TimeStepLimits limits;
+  PressureReport pressure;
+  ViscousReport viscous;
+  int free_surface_count = 0;
+};
+
+template <int D>
+class Stepper {
+ public:
+  Stepper(const SimulationSettings<D>& settings, ParticleSet<D>& particles);
+
+  // Advances by one step of at most max_dt (the time left to the next frame).
+  StepReport step(double max_dt);
+
+  // Recomputes neighbours, free-surface flags, shear rate, viscosity and the pressure shown on
+  // boundary particles for the current positions, so that a written frame is self-consistent.
+  void refresh_diagnostics();
+
+  const NeighbourList<D>& neighbours() const { return neighbours_; }
+  const Kernel<D>& kernel() const { return kernel_; }
+  const Eigen::VectorXd& volume() const { return volume_; }
+
+ private:
+  void prepare();          // neighbours, correction, free surface
+  // Before the first step: the pressure of the initial state (a full projection of u_0 + g dt that
+  // moves nothing), so that the incremental scheme starts from a balanced predictor.
+  void initialise_pressure();
+  void update_rheology();  // shear rate and effective viscosity from the current velocity
+
+  const SimulationSettings<D>& settings_;
+  ParticleSet<D>& particles_;
+  Kernel<D> kernel_;
+  WallModel<D> walls_;
+  Eigen::VectorXd volume_;
+  NeighbourList<D> neighbours_;
+  KernelCorrection<D> correction_;
+  std::vector<Mat<D>> gradient_;
+  ViscousPredictor<D> viscous_;
+  PressureProjection<D> pressure_;
+  VecArray<D> u_star_;
+  int free_surface_count_ = 0;
+  bool pressure_initialised_ = false;
+};
+
+}  // namespace fibresph

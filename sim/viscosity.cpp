@@ -1,0 +1,150 @@
+#include "sim/viscosity.hpp"
+
+#include <cmath>
+
+namespace fibresph {
+
+template <int D>
+ViscousPredictor<D>::ViscousPredictor(const SimulationSettings<D>& settings)
+    : settings_(settings), eps2_(0.01 * settings.h() * settings.h()),
+      normalisation_(laplacian_normalisation(Kernel<D>(settings.kernel, settings.h()), settings.r0, eps2_)) {
+  if (settings.viscosity_scheme == ViscosityScheme::implicit)
+    solver_ = make_linear_solver(settings.viscosity_solver);
+}
+
+template <int D>
+double ViscousPredictor<D>::pair_coefficient(const ParticleSet<D>& particles,
+                                             const NeighbourList<D>& neighbours, int a, int p,
+                                             int b) const {
+  const double mu_a = particles.effective_viscosity[a];
+  double two_mu = 2.0 * mu_a;  // Newtonian, and boundary neighbours (mu_b = mu_a)
+  if (b < particles.fluid_count && !settings_.rheology.is_newtonian()) {
+    const double mu_b = particles.effective_viscosity[b];
+    switch (settings_.pair_mean) {
+      case PairMean::arithmetic: two_mu = mu_a + mu_b; break;
+      case PairMean::harmonic: two_mu = 4.0 * mu_a * mu_b / (mu_a + mu_b); break;
+      case PairMean::midpoint:
+        two_mu = 2.0 * settings_.rheology.effective_viscosity(0.5 * (particles.shear_rate[a] + particles.shear_rate[b]));
+        break;
+    }
+  }
+  const double r2 = neighbours.distance(p) * neighbours.distance(p);
+  return normalisation_ * particles.mass[b] * two_mu * (-neighbours.f(p)) * r2 /
+         (particles.density[a] * particles.density[b] * (r2 + eps2_));
+}
+
+template <int D>
+void ViscousPredictor<D>::explicit_step(const ParticleSet<D>& particles,
+                                        const NeighbourList<D>& neighbours, const WallModel<D>& walls,
+                                        double dt, VecArray<D>& u_star) const {
+  const int n = particles.fluid_count;
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    const Vec<D> ua = particles.velocity.col(a);
+    Vec<D> acceleration = body_acceleration(particles, a);
+    for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
+      const int b = neighbours.neighbour(p);
+      const Vec<D> du = b < n ? Vec<D>(ua - particles.velocity.col(b))
+                              : walls.viscous_difference(b, neighbours.r(p), ua);
+      acceleration -= pair_coefficient(particles, neighbours, a, p, b) * du;
+    }
+    u_star.col(a) = ua + dt * acceleration;
+  }
+}
+
+template <int D>
+SolveReport ViscousPredictor<D>::implicit_solve(const ParticleSet<D>& particles,
+                                                const NeighbourList<D>& neighbours,
+                                                const WallModel<D>& walls, double dt,
+                                                VecArray<D>& u_star) {
+  const int n = particles.fluid_count;
+  const int unknowns = D * n;
+  rhs_.resize(unknowns);
+  // Row blocks are assembled in parallel into per-row slices of one triplet array.
+  std::vector<int> start(n + 1, 0);
+  for (int a = 0; a < n; ++a) {
+    int fluid_neighbours = 0;
+    for (int p = neighbours.begin(a); p < neighbours.end(a); ++p)
+      fluid_neighbours += neighbours.neighbour(p) < n;
+    start[a + 1] = start[a] + D * (fluid_neighbours + D);
+  }
+  triplets_.resize(start[n]);
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    const double ma = particles.mass[a];
+    Mat<D> diagonal = ma * Mat<D>::Identity();
+    Vec<D> rhs = ma * (particles.velocity.col(a) + dt * body_acceleration(particles, a));
+    int t = start[a];
+    for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
+      const int b = neighbours.neighbour(p);
+      const double c = dt * ma * pair_coefficient(particles, neighbours, a, p, b);
+      if (b < n) {
+        diagonal.diagonal().array() += c;
+        for (int k = 0; k < D; ++k) triplets_[t++] = {D * a + k, D * b + k, -c};
+      } else {
+        // Ghost: u_a - u_b = beta P (u_a - u_w), P = I (no-slip) or n n^T (free-slip).
+        const auto& wall = walls.wall(b);
+        const double beta = walls.beta(b, neighbours.r(p));
+        Mat<D> projector = Mat<D>::Identity();
+        if (wall.condition == WallCondition::free_slip) {
+          const Vec<D> nb = walls.normal(b);
+          projector = nb * nb.transpose();
+        }
+        diagonal += c * beta * projector;
+        rhs += c * beta * projector * wall.velocity;
+      }
+    }
+    for (int i = 0; i < D; ++i)
+      for (int j = 0; j < D; ++j) triplets_[t++] = {D * a + i, D * a + j, diagonal(i, j)};
+    rhs_.template segment<D>(D * a) = rhs;
+  }
+  matrix_.resize(unknowns, unknowns);
+  matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+  solution_ = Eigen::Map<const Eigen::VectorXd>(particles.velocity.data(), unknowns);
+  SolveReport report;
+  if (solver_->compute(matrix_)) report = solver_->solve(rhs_, solution_);
+  u_star.leftCols(n) = Eigen::Map<const VecArray<D>>(solution_.data(), D, n);
+  return report;
+}
+
+template <int D>
+ViscousReport ViscousPredictor<D>::predict(ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
+                                           const KernelCorrection<D>& correction,
+                                           const WallModel<D>& walls, const Eigen::VectorXd& volume,
+                                           double dt, VecArray<D>& u_star,
+                                           std::vector<Mat<D>>& gradient) {
+  ViscousReport report;
+  const int n = particles.fluid_count;
+  u_star = particles.velocity;
+  if (settings_.viscosity_scheme == ViscosityScheme::explicit_) {
+    explicit_step(particles, neighbours, walls, dt, u_star);
+    report.picard_sweeps = 1;
+    return report;
+  }
+  const bool iterate = !settings_.rheology.is_newtonian() && settings_.picard_iterations > 1;
+  VecArray<D> previous;
+  for (int sweep = 0; sweep < settings_.picard_iterations; ++sweep) {
+    if (iterate) previous = u_star.leftCols(n);
+    const SolveReport solve = implicit_solve(particles, neighbours, walls, dt, u_star);
+    report.iterations += solve.iterations;
+    report.residual = solve.residual;
+    report.converged = report.converged && solve.converged;
+    report.picard_sweeps = sweep + 1;
+    if (!iterate || !solve.converged) break;
+    // Picard: viscosity from u*, then solve again unless u* has settled.
+    velocity_gradient(neighbours, correction, walls, volume, n, u_star, gradient);
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a) {
+      particles.shear_rate[a] = shear_rate(gradient[a]);
+      particles.effective_viscosity[a] = settings_.rheology.effective_viscosity(particles.shear_rate[a]);
+    }
+    const double scale = std::max(u_star.leftCols(n).norm(), 1e-300);
+    if ((u_star.leftCols(n) - previous).norm() / scale < settings_.picard_tolerance) break;
+  }
+  return report;
+}
+
+template class ViscousPredictor<2>;
+template class ViscousPredictor<3>;
+
+}  // namespace fibresph

@@ -1,0 +1,61 @@
+#pragma once
+// The viscous predictor, paper eq. 5: u* = u_n + dt (g + div(tau) / rho), with the Morris et al.
+// (1997) operator
+//   [div(mu grad u) / rho]_a = - sum_b k_ab (u_a - u_b),
+//   k_ab = m_b 2 mu_ab (-r_ab . grad_a W_ab) / (rho_a rho_b (r_ab^2 + 0.01 h^2)),
+// mu_ab the pair mean of the effective viscosities.
+//  - explicit: the paper's scheme, stable for dt <= alpha2 r0^2 rho / mu (eq. 12);
+//  - implicit: (m_a I + dt m_a K) u* = m_a (u_n + dt g), one sparse SPD solve for all components,
+//    the viscosity lagged from u_n and optionally Picard-iterated on u*, so dt is limited by CFL only.
+#include <memory>
+#include <vector>
+
+#include "sim/kinematics.hpp"
+#include "sim/linear_solver.hpp"
+#include "sim/neighbours.hpp"
+#include "sim/settings.hpp"
+
+namespace fibresph {
+
+struct ViscousReport {
+  int iterations = 0;  // linear-solver iterations summed over Picard sweeps
+  int picard_sweeps = 0;
+  double residual = 0.0;
+  bool converged = true;
+};
+
+template <int D>
+class ViscousPredictor {
+ public:
+  explicit ViscousPredictor(const SimulationSettings<D>& settings);
+
+  // Needs particles.effective_viscosity; for a non-Newtonian scene with Picard sweeps it updates it
+  // (and gradient, shear_rate) from u*.
+  ViscousReport predict(ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
+                        const KernelCorrection<D>& correction, const WallModel<D>& walls,
+                        const Eigen::VectorXd& volume, double dt, VecArray<D>& u_star,
+                        std::vector<Mat<D>>& gradient);
+
+ private:
+  // g, and -grad p_n / rho in the incremental pressure scheme.
+  Vec<D> body_acceleration(const ParticleSet<D>& particles, int a) const {
+    if (!settings_.incremental_pressure) return settings_.gravity;
+    return settings_.gravity - particles.pressure_gradient.col(a) / particles.density[a];
+  }
+  double pair_coefficient(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours, int a,
+                          int p, int b) const;
+  void explicit_step(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
+                     const WallModel<D>& walls, double dt, VecArray<D>& u_star) const;
+  SolveReport implicit_solve(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
+                             const WallModel<D>& walls, double dt, VecArray<D>& u_star);
+
+  const SimulationSettings<D>& settings_;
+  double eps2_;
+  double normalisation_;  // laplacian_normalisation() of the kernel
+  std::unique_ptr<LinearSolver> solver_;
+  std::vector<Eigen::Triplet<double>> triplets_;
+  SparseMatrix matrix_;
+  Eigen::VectorXd rhs_, solution_;
+};
+
+}  // namespace fibresph

@@ -1,0 +1,69 @@
+#pragma once
+// Rigid walls made of boundary particles (a wall layer and dummy layers behind it). A boundary
+// particle b enters the sums of a fluid particle a with ghost values built from a alone, so every
+// operator stays local and the linear systems stay symmetric:
+//  - velocity (viscous term, shear rate): Morris et al. 1997 extrapolation through the wall,
+//      u_a - u_b = beta (u_a - u_w),  beta = 1 + d_b / d_a            (no-slip)
+//      u_a - u_b = beta ((u_a - u_w).n) n                              (free-slip: no shear)
+//  - pressure (PPE, pressure gradient): Neumann condition of the projection method,
+//      dp/dn = rho/dt (u*_a - u_w).n along the wall normal (so the corrected velocity has no normal
+//      component relative to the wall), hydrostatic rho g.t along the wall for a full pressure
+//      (an increment of the incremental scheme has no tangential part: it is carried in grad p_n).
+#include <algorithm>
+#include <vector>
+
+#include "sim/particles.hpp"
+#include "sim/settings.hpp"
+
+namespace fibresph {
+
+template <int D>
+class WallModel {
+ public:
+  WallModel(const ParticleSet<D>& particles, const std::vector<WallSettings<D>>& walls, double r0)
+      : particles_(particles), walls_(walls), min_distance_(0.5 * r0) {}
+
+  const WallSettings<D>& wall(int b) const {
+    return walls_[particles_.wall_index[b - particles_.fluid_count]];
+  }
+  Vec<D> normal(int b) const { return particles_.wall_normal.col(b - particles_.fluid_count); }
+
+  // beta = 1 + d_b / d_a, with d_a (distance of a to the wall surface) floored at r0 / 2.
+  double beta(int b, const Vec<D>& r_ab) const {
+    const int k = b - particles_.fluid_count;
+    const double d_b = particles_.wall_depth[k];
+    const double d_a = particles_.wall_normal.col(k).dot(r_ab) - d_b;
+    return 1.0 + d_b / std::max(d_a, min_distance_);
+  }
+
+  // u_a - u_b for the ghost velocity of boundary particle b seen from fluid particle a.
+  Vec<D> viscous_difference(int b, const Vec<D>& r_ab, const Vec<D>& u_a) const {
+    const auto& w = wall(b);
+    const Vec<D> relative = u_a - w.velocity;
+    const double factor = beta(b, r_ab);
+    if (w.condition == WallCondition::free_slip) {
+      const Vec<D> n = normal(b);
+      return factor * relative.dot(n) * n;
+    }
+    return factor * relative;
+  }
+
+  // p_b - p_a for the ghost pressure of boundary particle b seen from fluid particle a.
+  double pressure_difference(int b, const Vec<D>& r_ab, const Vec<D>& u_star_a, double rho_a,
+                             const Vec<D>& gravity, double dt, bool increment) const {
+    const Vec<D> n = normal(b);
+    const Vec<D> r_ba = -r_ab;
+    const double normal_offset = n.dot(r_ba);
+    const Vec<D> tangential_offset = r_ba - normal_offset * n;
+    const double normal_mismatch = (u_star_a - wall(b).velocity).dot(n);
+    const double tangential = increment ? 0.0 : gravity.dot(tangential_offset);
+    return rho_a * (tangential + normal_mismatch * normal_offset / dt);
+  }
+
+ private:
+  const ParticleSet<D>& particles_;
+  const std::vector<WallSettings<D>>& walls_;
+  double min_distance_;
+};
+
+}  // namespace fibresph
