@@ -9,6 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Before the dependencies: CGAL's config declares BUILD_TESTING OFF when it is not yet set.
+include(CTest)
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Dependencies)
 
@@ -21,7 +24,6 @@ add_subdirectory(postproc)
 add_subdirectory(app)
 add_subdirectory(bench)
 
-include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -1,6 +1,7 @@
 #include "io/scene.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,6 +16,11 @@ using nlohmann::json;
 namespace {
 
 std::string show(const json& value) {
+  if (value.is_number_float()) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value.get<double>());
+    return text;
+  }
   std::string s = value.dump();
   return s.size() > 80 ? s.substr(0, 77) + "..." : s;
 }

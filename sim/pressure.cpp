@@ -169,28 +169,13 @@ void PressureProjection<D>::correct(ParticleSet<D>& particles, const NeighbourLi
     particles.pressure_gradient = gradient;
     return;
   }
-  // grad p_n+1 for the next predictor, from the pressure field itself (not accumulated, so that a
-  // particle that loses its neighbours, a splash, carries no stale pressure force). Wall ghosts:
-  // hydrostatic along the wall, the normal derivative this step enforced across it.
+  // grad p_n+1 for the next predictor: the gradient the projections applied, accumulated. A particle
+  // with no fluid neighbour (a splash) feels no pressure and carries none.
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
-    const Vec<D> normal_gradient = particles.pressure_gradient.col(a) + gradient.col(a);
-    const double pa = particles.pressure[a];
-    Vec<D> sum = Vec<D>::Zero();
-    for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
-      const int b = neighbours.neighbour(p);
-      double dp;
-      if (b < n) {
-        dp = particles.pressure[b] - pa;
-      } else {
-        const Vec<D> nb = walls.normal(b);
-        const Vec<D> r_ba = -neighbours.r(p);
-        const double along = nb.dot(r_ba);
-        dp = particles.density[a] * settings_.gravity.dot(r_ba - along * nb) + normal_gradient.dot(nb) * along;
-      }
-      sum += volume[b] * dp * neighbours.grad_w(p);
-    }
-    gradient.col(a) = correction.matrix[a] * sum;
+    bool connected = false;
+    for (int p = neighbours.begin(a); p < neighbours.end(a) && !connected; ++p) connected = neighbours.neighbour(p) < n;
+    gradient.col(a) = connected ? Vec<D>(gradient.col(a) + particles.pressure_gradient.col(a)) : Vec<D>::Zero();
   }
   particles.pressure_gradient = gradient;
 }

@@ -1,0 +1,25 @@
+include(GoogleTest)
+
+# One executable per room; the physics benchmarks of VALIDATION.md carry the label "validation".
+function(fibresph_test name)
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE FIBRESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             FIBRESPH_BINARY="$<TARGET_FILE:fibresph>")
+  set(labels unit)
+  if(T_LABEL)
+    set(labels ${T_LABEL})
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+fibresph_test(test_sim SOURCES sim/test_kernel.cpp sim/test_neighbours.cpp sim/test_rheology.cpp LIBS fibresph_sim)
+fibresph_test(test_io SOURCES io/test_scene.cpp io/test_vtk_writers.cpp io/test_command_line.cpp
+              LIBS fibresph_io ${VTK_LIBRARIES})
+add_dependencies(test_io fibresph)
+fibresph_test(test_validation LABEL validation
+              SOURCES validation/test_poiseuille.cpp validation/test_hydrostatic.cpp validation/test_dam_break.cpp
+                      validation/test_stiff_block.cpp
+              LIBS fibresph_io fibresph_postproc)

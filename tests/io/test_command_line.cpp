@@ -1,0 +1,112 @@
+// The command line: exit status 2 and a message naming the file or key for bad input, with no
+// output written; a short run writes particles.pvd, metrics.csv and scene.json.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result run(const std::string& arguments) {
+  const std::string command = std::string(FIBRESPH_BINARY) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
+  const int status = pclose(pipe);
+  return {WEXITSTATUS(status), output};
+}
+
+std::string example(const char* name) { return std::string(FIBRESPH_SOURCE_DIR) + "/examples/" + name; }
+
+TEST(CommandLine, HelpNamesTheVerbs) {
+  const auto top = run("--help");
+  EXPECT_EQ(top.status, 0);
+  EXPECT_NE(top.output.find("run"), std::string::npos);
+  const auto verb = run("run --help");
+  EXPECT_EQ(verb.status, 0);
+  for (const char* option : {"--out", "--set", "--threads", "--quiet"})
+    EXPECT_NE(verb.output.find(option), std::string::npos) << option;
+}
+
+struct BadRun {
+  std::string arguments;
+  std::string expected;
+};
+
+class BadRunInput : public ::testing::TestWithParam<BadRun> {};
+
+TEST_P(BadRunInput, ExitsTwoBeforeWritingAnything) {
+  const fs::path out = fs::temp_directory_path() / "fibresph_cli_bad";
+  fs::remove_all(out);
+  const auto r = run(GetParam().arguments + " --out " + out.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(GetParam().expected), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "output written for bad input";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, BadRunInput,
+    ::testing::Values(BadRun{"run /nonexistent.json", "'/nonexistent.json': cannot open the file"},
+                      BadRun{"run " + example("dam_break_2d.json") + " --set material.colour=red", "material.colour"},
+                      BadRun{"run " + example("dam_break_2d.json") + " --set material.eta=-1", "material.eta"},
+                      BadRun{"run " + example("dam_break_2d.json") + " --set resolution.r0=0", "resolution.r0"},
+                      BadRun{"run " + example("dam_break_2d.json") + " --set fluid.0.max=[0.0,0.2]", "fluid.0.max"},
+                      BadRun{"run " + example("dam_break_2d.json") + " --set fluid.0.max=[0.1,0.9]",
+                             "outside the domain"},
+                      BadRun{"run " + example("dam_break_2d.json") + " --set time.end=abc", "time.end"},
+                      BadRun{"run " + example("dam_break_2d.json") + " --set noequals", "key.path=value"},
+                      BadRun{"run " + example("dam_break_2d.json") + " --threads 0", "threads"}),
+    [](const auto& info) { return "case" + std::to_string(info.index); });
+
+TEST(CommandLine, InvalidJsonNamesTheFile) {
+  const fs::path scene = fs::temp_directory_path() / "fibresph_broken.json";
+  std::ofstream(scene) << "{ \"domain\": ";
+  const auto r = run("run " + scene.string() + " --out " + (fs::temp_directory_path() / "fibresph_cli_x").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("fibresph_broken.json': invalid JSON"), std::string::npos) << r.output;
+}
+
+TEST(CommandLine, ShortRunWritesTheRunFolderAndRefusesToOverwriteIt) {
+  const fs::path out = fs::temp_directory_path() / "fibresph_cli_run";
+  fs::remove_all(out);
+  const std::string args = "run " + example("dam_break_2d.json") + " --quiet --set time.end=0.02 --set output.interval=0.01 --out " + out.string();
+  const auto r = run(args);
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"particles.pvd", "metrics.csv", "scene.json", "particles/particles_000002.vtu"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  std::ifstream metrics(out / "metrics.csv");
+  std::string header;
+  std::getline(metrics, header);
+  EXPECT_EQ(header.rfind("time,step,dt,kinetic_energy,max_speed,ppe_iterations,ppe_residual", 0), 0u);
+  const auto again = run(args);
+  EXPECT_EQ(again.status, 2);
+  EXPECT_NE(again.output.find("already holds a run"), std::string::npos);
+  EXPECT_EQ(run(args + " --overwrite").status, 0);
+  fs::remove_all(out);
+}
+
+TEST(CommandLine, UnstableRunExitsThreeAfterTheLastGoodFrame) {
+  const fs::path out = fs::temp_directory_path() / "fibresph_cli_unstable";
+  fs::remove_all(out);
+  // Explicit viscosity with a fixed step 40 times its limit (eq. 12): the column flies apart.
+  const auto r = run("run " + example("dam_break_2d.json") +
+                     " --quiet --set viscosity.scheme=explicit --set material.eta=100 --set time.dt=0.001 --out " +
+                     out.string());
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("unstable at step"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("last good frame"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(out / "particles.pvd"));
+  fs::remove_all(out);
+}
+
+}  // namespace

@@ -1,0 +1,114 @@
+// Scene files: defaults, overrides, and refusal of bad input with the key path and the reason.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "io/scene.hpp"
+#include "io/scene_schema.hpp"
+
+namespace fibresph::io {
+namespace {
+
+const char* minimal = R"({
+  "domain": {"min": [0, 0], "max": [1, 1]},
+  "resolution": {"r0": 0.05},
+  "material": {"density": 1000, "eta": 0.001},
+  "walls": [{"min": [0, 0], "max": [1, 1], "open": ["ymax"]}],
+  "fluid": [{"min": [0, 0], "max": [0.5, 0.5]}],
+  "time": {"end": 0.1}
+})";
+
+TEST(Scene, FillsDefaults) {
+  const Scene s = parse_scene(minimal, "minimal.json");
+  EXPECT_EQ(s.dimension, 2);
+  EXPECT_EQ(s.name, "minimal");
+  EXPECT_EQ(s.resolved["kernel"]["type"], "wendland_c2");
+  EXPECT_EQ(s.resolved["viscosity"]["scheme"], "implicit");
+  EXPECT_DOUBLE_EQ(s.resolved["gravity"][1].get<double>(), -9.81);
+  EXPECT_DOUBLE_EQ(s.resolved["output"]["interval"].get<double>(), 0.1 / 50);
+  EXPECT_EQ(s.resolved["walls"][0]["name"], "wall0");
+  const auto setup = make_setup<2>(s);
+  EXPECT_EQ(setup.settings.rheology.model, RheologyModel::newtonian);
+  EXPECT_EQ(setup.seeding.fluid.size(), 1u);
+}
+
+TEST(Scene, OverridesByDottedPath) {
+  const Scene s = parse_scene(minimal, "m.json",
+                              {"material.tau0=150", "time.end=0.5", "walls.0.condition=free_slip", "gravity=[0,-1]",
+                               "shifting.enabled=true"});
+  EXPECT_DOUBLE_EQ(s.resolved["material"]["tau0"].get<double>(), 150.0);
+  EXPECT_EQ(make_setup<2>(s).settings.rheology.model, RheologyModel::bingham);
+  EXPECT_EQ(s.resolved["walls"][0]["condition"], "free_slip");
+  EXPECT_DOUBLE_EQ(s.resolved["gravity"][1].get<double>(), -1.0);
+  EXPECT_TRUE(s.resolved["shifting"]["enabled"].get<bool>());
+}
+
+struct BadScene {
+  std::vector<std::string> overrides;
+  std::string raw;  // replaces the scene text when not empty
+  std::string expected;  // in the message
+};
+
+class BadInput : public ::testing::TestWithParam<BadScene> {};
+
+TEST_P(BadInput, IsRefusedWithKeyAndReason) {
+  const auto& c = GetParam();
+  try {
+    parse_scene(c.raw.empty() ? minimal : c.raw, "bad.json", c.overrides);
+    FAIL() << "accepted";
+  } catch (const SceneError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("bad.json"), std::string::npos) << message;
+    EXPECT_NE(message.find(c.expected), std::string::npos) << message;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, BadInput,
+    ::testing::Values(BadScene{{"material.viscosity=3"}, "", "key 'material.viscosity': unknown key"},
+                      BadScene{{"material.eta=-5"}, "", "key 'material.eta': value -5 is out of range (must be > 0)"},
+                      BadScene{{"material.eta=\"thick\""}, "", "key 'material.eta': value \"thick\" is not a number"},
+                      BadScene{{"resolution.r0=0"}, "", "key 'resolution.r0': value 0 is out of range"},
+                      BadScene{{"resolution.r0=-0.01"}, "", "key 'resolution.r0'"},
+                      BadScene{{"fluid.0.max=[0,0.5]"}, "", "key 'fluid.0.max'"},
+                      BadScene{{"fluid.0.max=[0.5,0.51]", "fluid.0.min=[0.5,0.5]"}, "", "key 'fluid.0.max'"},
+                      BadScene{{"fluid.0.max=[1.5,0.5]"}, "", "lies outside the domain"},
+                      BadScene{{"fluid=[]"}, "", "key 'fluid': needs at least one fluid block"},
+                      BadScene{{"walls.0.condition=sticky"}, "", "is not one of: no_slip, free_slip"},
+                      BadScene{{"walls.0.open=[\"top\"]"}, "", "not a face"},
+                      BadScene{{"gravity=[0,-9.81,0]"}, "", "must be a list of 2 numbers"},
+                      BadScene{{"kernel.h_over_r0=7"}, "", "must be <= 3"},
+                      BadScene{{"viscosity.scheme=explicit", "material.tau0=200", "material.m=1e7",
+                                "time.end=100"}, "", "key 'viscosity.scheme'"},
+                      BadScene{{}, "{\"domain\": {\"min\": [0,0], \"max\": [1,1]}", "invalid JSON"},
+                      BadScene{{}, "[1,2]", "top level must be a JSON object"},
+                      BadScene{{"time.end=0.1", "time="}, "", "key 'time'"}),
+    [](const auto& info) { return "case" + std::to_string(info.index); });
+
+TEST(Scene, MissingFileIsNamed) {
+  try {
+    load_scene("/nonexistent/scene.json");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("'/nonexistent/scene.json': cannot open the file (no such file)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Scene, EveryExampleLoads) {
+  for (const char* name : {"dam_break_2d.json", "poiseuille_bingham_2d.json", "hydrostatic_tank_2d.json",
+                           "hydrostatic_tank_3d.json", "bingham_block_2d.json"})
+    EXPECT_NO_THROW(load_scene(std::string(FIBRESPH_SOURCE_DIR) + "/examples/" + name)) << name;
+}
+
+// docs/scene-format.md is generated from the schema; it must not drift.
+TEST(Scene, DocumentationMatchesTheSchema) {
+  std::ifstream in(std::string(FIBRESPH_SOURCE_DIR) + "/docs/scene-format.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), scene_schema_markdown()) << "regenerate: fibresph keys > docs/scene-format.md";
+}
+
+}  // namespace
+}  // namespace fibresph::io

@@ -1,0 +1,22 @@
+#pragma once
+// Builds a simulation from one of the example scenes, with --set style overrides, for tests.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/seeding.hpp"
+#include "io/scene.hpp"
+#include "sim/simulation.hpp"
+
+namespace fibresph::testing {
+
+inline std::string example_path(const std::string& name) { return std::string(FIBRESPH_SOURCE_DIR) + "/examples/" + name; }
+
+template <int D>
+std::unique_ptr<Simulation<D>> make_simulation(const std::string& example, const std::vector<std::string>& overrides = {}) {
+  const io::Scene scene = io::load_scene(example_path(example), overrides);
+  auto setup = io::make_setup<D>(scene);
+  return std::make_unique<Simulation<D>>(setup.settings, geometry::seed_particles(setup.seeding));
+}
+
+}  // namespace fibresph::testing

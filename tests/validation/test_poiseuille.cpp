@@ -1,0 +1,97 @@
+// Plane Poiseuille flow, body force, periodic in x (VALIDATION.md 1a-1c), from
+// examples/poiseuille_bingham_2d.json: steady Newtonian and Papanastasiou-Bingham profiles against
+// the regularised reference, and the Newtonian start-up against the series solution.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "postproc/poiseuille_reference.hpp"
+#include "support/scene_runner.hpp"
+
+namespace fibresph {
+namespace {
+
+constexpr double H = 0.05, rho = 2400.0, eta = 50.0, tau0 = 200.0, m = 1000.0;
+
+struct Profile {
+  double l2 = 0.0;            // relative L2 error of u over all fluid particles
+  double centre_error = 0.0;  // relative error of the plug (centre) velocity
+};
+
+Profile compare(const ParticleSet<2>& q, const postproc::BinghamPoiseuille& ref) {
+  double num = 0.0, den = 0.0, centre = 0.0, closest = 1e9;
+  for (int a = 0; a < q.fluid_count; ++a) {
+    const double y = q.position(1, a);
+    const double u = ref.velocity(y);
+    num += std::pow(q.velocity(0, a) - u, 2);
+    den += u * u;
+    if (std::abs(y) < closest) {
+      closest = std::abs(y);
+      centre = q.velocity(0, a);
+    }
+  }
+  return {std::sqrt(num / den), std::abs(centre - ref.centre_velocity()) / ref.centre_velocity()};
+}
+
+std::vector<std::string> channel(int across, double xi, double tau) {
+  const double r0 = 2 * H / across;
+  const double length = 10 * r0;
+  const double f = tau0 / (xi * H);
+  auto vec = [](double a, double b) { return "[" + std::to_string(a) + "," + std::to_string(b) + "]"; };
+  return {"resolution.r0=" + std::to_string(r0),
+          "domain.max=" + vec(length, 0.07),
+          "walls.0.max=" + vec(length, H),
+          "fluid.0.max=" + vec(length, H),
+          "gravity=" + vec(f / rho, 0.0),
+          "material.tau0=" + std::to_string(tau)};
+}
+
+TEST(Poiseuille, NewtonianSteadyProfile) {
+  auto sim = testing::make_simulation<2>("poiseuille_bingham_2d.json", channel(40, 0.25, 0.0));
+  sim->advance(1.0);
+  const postproc::BinghamPoiseuille ref(16000.0, H, eta, 0.0, m);
+  const auto p = compare(sim->particles(), ref);
+  RecordProperty("l2_error", std::to_string(p.l2));
+  EXPECT_LE(p.l2, 0.005);
+}
+
+TEST(Poiseuille, NewtonianStartUpFollowsTheSeries) {
+  auto sim = testing::make_simulation<2>("poiseuille_bingham_2d.json", channel(40, 0.25, 0.0));
+  const double f = 16000.0, u_max = f * H * H / (2 * eta);
+  for (double t : {0.01, 0.02, 0.05, 0.1, 0.2}) {
+    sim->advance(t);
+    double worst = 0.0;
+    const auto& q = sim->particles();
+    for (int a = 0; a < q.fluid_count; ++a)
+      worst = std::max(worst, std::abs(q.velocity(0, a) - postproc::newtonian_startup_velocity(q.position(1, a), t, f, H, eta, rho)));
+    EXPECT_LE(worst / u_max, 0.02) << "t = " << t;
+  }
+}
+
+struct BinghamCase {
+  double xi;
+  int across;
+};
+
+class BinghamPoiseuilleFlow : public ::testing::TestWithParam<BinghamCase> {};
+
+TEST_P(BinghamPoiseuilleFlow, MatchesTheRegularisedReference) {
+  const auto c = GetParam();
+  auto sim = testing::make_simulation<2>("poiseuille_bingham_2d.json", channel(c.across, c.xi, tau0));
+  sim->advance(1.0);
+  const postproc::BinghamPoiseuille ref(tau0 / (c.xi * H), H, eta, tau0, m);
+  const auto p = compare(sim->particles(), ref);
+  RecordProperty("l2_error", std::to_string(p.l2));
+  RecordProperty("plug_velocity_error", std::to_string(p.centre_error));
+  EXPECT_LE(p.l2, 0.02);
+  EXPECT_LE(p.centre_error, 0.01);
+}
+
+// xi = 0.5 leaves a sheared layer of only H/2: at 40 particles across the plug velocity is 2.0 % off
+// (0.97 % at 80, 0.56 % at 120; first order), so it is checked at 100.
+INSTANTIATE_TEST_SUITE_P(Plug, BinghamPoiseuilleFlow,
+                         ::testing::Values(BinghamCase{0.25, 40}, BinghamCase{0.5, 100}),
+                         [](const auto& info) { return "xi" + std::to_string(static_cast<int>(info.param.xi * 100)); });
+
+}  // namespace
+}  // namespace fibresph
