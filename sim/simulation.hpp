@@ -41,6 +41,8 @@ class Simulation {
 
   // Advances until time >= until without output (tests drive the loop this way).
   void advance(double until);
+  // One step of at most max_dt, with the guards.
+  void step(double max_dt) { take_step(max_dt); }
 
   const ParticleSet<D>& particles() const { return particles_; }
   ParticleSet<D>& particles() { return particles_; }

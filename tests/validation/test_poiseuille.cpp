@@ -6,12 +6,15 @@
 #include <cmath>
 
 #include "postproc/poiseuille_reference.hpp"
+#include "support/poiseuille_channel.hpp"
 #include "support/scene_runner.hpp"
 
 namespace fibresph {
 namespace {
 
-constexpr double H = 0.05, rho = 2400.0, eta = 50.0, tau0 = 200.0, m = 1000.0;
+constexpr double H = testing::PoiseuilleChannel::H, rho = testing::PoiseuilleChannel::rho,
+                 eta = testing::PoiseuilleChannel::eta, tau0 = testing::PoiseuilleChannel::tau0,
+                 m = testing::PoiseuilleChannel::m;
 
 struct Profile {
   double l2 = 0.0;            // relative L2 error of u over all fluid particles
@@ -34,16 +37,7 @@ Profile compare(const ParticleSet<2>& q, const postproc::BinghamPoiseuille& ref)
 }
 
 std::vector<std::string> channel(int across, double xi, double tau) {
-  const double r0 = 2 * H / across;
-  const double length = 10 * r0;
-  const double f = tau0 / (xi * H);
-  auto vec = [](double a, double b) { return "[" + std::to_string(a) + "," + std::to_string(b) + "]"; };
-  return {"resolution.r0=" + std::to_string(r0),
-          "domain.max=" + vec(length, 0.07),
-          "walls.0.max=" + vec(length, H),
-          "fluid.0.max=" + vec(length, H),
-          "gravity=" + vec(f / rho, 0.0),
-          "material.tau0=" + std::to_string(tau)};
+  return testing::PoiseuilleChannel{across, xi, tau}.overrides();
 }
 
 TEST(Poiseuille, NewtonianSteadyProfile) {
