@@ -26,6 +26,7 @@ PairMean pair_mean_from_name(const std::string& name) {
   if (name == "arithmetic") return PairMean::arithmetic;
   if (name == "harmonic") return PairMean::harmonic;
   if (name == "midpoint") return PairMean::midpoint;
+  if (name == "pair_strain") return PairMean::pair_strain;
   throw std::invalid_argument("unknown pair mean '" + name + "'");
 }
 const char* to_string(PairMean mean) {
@@ -33,6 +34,7 @@ const char* to_string(PairMean mean) {
     case PairMean::arithmetic: return "arithmetic";
     case PairMean::harmonic: return "harmonic";
     case PairMean::midpoint: return "midpoint";
+    case PairMean::pair_strain: return "pair_strain";
   }
   return "unknown";
 }

@@ -21,7 +21,7 @@ const char* to_string(ViscosityScheme scheme);
 
 // How the viscosity of a particle pair is averaged in the viscous operator (VALIDATION.md 6).
 // midpoint: mu of the mean shear rate of the pair (the face value of a finite-volume flux).
-enum class PairMean { arithmetic, harmonic, midpoint };
+enum class PairMean { arithmetic, harmonic, midpoint, pair_strain };
 PairMean pair_mean_from_name(const std::string& name);
 const char* to_string(PairMean mean);
 
@@ -53,9 +53,9 @@ struct SimulationSettings {
 
   ViscosityScheme viscosity_scheme = ViscosityScheme::implicit;
   LinearSolverSettings viscosity_solver{"cg_ichol", 1e-8, 1000};
-  int picard_iterations = 1;  // 1 = viscosity lagged from the previous step
+  int picard_iterations = 5;  // 1 = viscosity lagged from the previous step
   double picard_tolerance = 1e-3;
-  PairMean pair_mean = PairMean::harmonic;
+  PairMean pair_mean = PairMean::pair_strain;
 
   LinearSolverSettings pressure_solver{"cg_ichol", 1e-8, 2000};
   // Incremental pressure correction: the predictor carries -grad p_n / rho and the PPE solves for

@@ -26,6 +26,20 @@ double ViscousPredictor<D>::pair_coefficient(const ParticleSet<D>& particles,
       case PairMean::midpoint:
         two_mu = 2.0 * settings_.rheology.effective_viscosity(0.5 * (particles.shear_rate[a] + particles.shear_rate[b]));
         break;
+      case PairMean::pair_strain: {
+        // Face gradient as in finite volumes: the mean of the two particle gradients with its
+        // component along the pair replaced by the pair's own velocity difference. The pair then
+        // sees its own strain, so a plug keeps its high viscosity right up to the yield surface
+        // instead of inheriting the kernel-smoothed shear rate of sheared neighbours.
+        const auto& u = *strain_velocity_;
+        const auto& g = *strain_gradient_;
+        const Vec<D> r = neighbours.r(p);
+        const Mat<D> mean = 0.5 * (g[a] + g[b]);
+        const Vec<D> du = u.col(a) - u.col(b);
+        const Mat<D> face = mean + (du - mean * r) * r.transpose() / r.squaredNorm();
+        two_mu = 2.0 * settings_.rheology.effective_viscosity(shear_rate(face));
+        break;
+      }
     }
   }
   const double r2 = neighbours.distance(p) * neighbours.distance(p);
@@ -117,12 +131,18 @@ ViscousReport ViscousPredictor<D>::predict(ParticleSet<D>& particles, const Neig
   const int n = particles.fluid_count;
   u_star = particles.velocity;
   if (settings_.viscosity_scheme == ViscosityScheme::explicit_) {
+    strain_velocity_ = &particles.velocity;
+    strain_gradient_ = &gradient;
     explicit_step(particles, neighbours, walls, dt, u_star);
     report.picard_sweeps = 1;
     return report;
   }
   const bool iterate = !settings_.rheology.is_newtonian() && settings_.picard_iterations > 1;
   VecArray<D> previous;
+  // The pair-strain mean reads the velocity and gradient the viscosity is lagged from.
+  VecArray<D> strain_velocity = particles.velocity;
+  strain_velocity_ = &strain_velocity;
+  strain_gradient_ = &gradient;
   for (int sweep = 0; sweep < settings_.picard_iterations; ++sweep) {
     if (iterate) previous = u_star.leftCols(n);
     const SolveReport solve = implicit_solve(particles, neighbours, walls, dt, u_star);
@@ -138,6 +158,7 @@ ViscousReport ViscousPredictor<D>::predict(ParticleSet<D>& particles, const Neig
       particles.shear_rate[a] = shear_rate(gradient[a]);
       particles.effective_viscosity[a] = settings_.rheology.effective_viscosity(particles.shear_rate[a]);
     }
+    strain_velocity.leftCols(n) = u_star.leftCols(n);
     const double scale = std::max(u_star.leftCols(n).norm(), 1e-300);
     if ((u_star.leftCols(n) - previous).norm() / scale < settings_.picard_tolerance) break;
   }

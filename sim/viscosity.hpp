@@ -3,7 +3,7 @@
 // (1997) operator
 //   [div(mu grad u) / rho]_a = - sum_b k_ab (u_a - u_b),
 //   k_ab = m_b 2 mu_ab (-r_ab . grad_a W_ab) / (rho_a rho_b (r_ab^2 + 0.01 h^2)),
-// mu_ab the pair mean of the effective viscosities.
+// mu_ab the pair mean of the effective viscosities, or mu of the pair's own strain (pair_strain).
 //  - explicit: the paper's scheme, stable for dt <= alpha2 r0^2 rho / mu (eq. 12);
 //  - implicit: (m_a I + dt m_a K) u* = m_a (u_n + dt g), one sparse SPD solve for all components,
 //    the viscosity lagged from u_n and optionally Picard-iterated on u*, so dt is limited by CFL only.
@@ -50,6 +50,9 @@ class ViscousPredictor {
                              const WallModel<D>& walls, double dt, VecArray<D>& u_star);
 
   const SimulationSettings<D>& settings_;
+  // Velocity and gradient read by the pair-strain mean during one assembly.
+  const VecArray<D>* strain_velocity_ = nullptr;
+  const std::vector<Mat<D>>* strain_gradient_ = nullptr;
   double eps2_;
   double normalisation_;  // laplacian_normalisation() of the kernel
   std::unique_ptr<LinearSolver> solver_;

@@ -12,7 +12,9 @@ function(fibresph_test name)
   if(T_LABEL)
     set(labels ${T_LABEL})
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  # One OpenMP thread per test: ctest runs tests side by side, and oversubscribed OpenMP threads
+  # spin-wait each other into a several-fold slowdown.
+  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 fibresph_test(test_sim SOURCES sim/test_kernel.cpp sim/test_neighbours.cpp sim/test_rheology.cpp LIBS fibresph_sim)

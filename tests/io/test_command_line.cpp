@@ -39,14 +39,17 @@ TEST(CommandLine, HelpNamesTheVerbs) {
 }
 
 struct BadRun {
+  std::string name;
   std::string arguments;
   std::string expected;
+  friend void PrintTo(const BadRun& c, std::ostream* os) { *os << c.arguments; }
 };
 
 class BadRunInput : public ::testing::TestWithParam<BadRun> {};
 
 TEST_P(BadRunInput, ExitsTwoBeforeWritingAnything) {
-  const fs::path out = fs::temp_directory_path() / "fibresph_cli_bad";
+  // One folder per case: ctest runs the cases in parallel.
+  const fs::path out = fs::temp_directory_path() / ("fibresph_cli_bad_" + GetParam().name);
   fs::remove_all(out);
   const auto r = run(GetParam().arguments + " --out " + out.string());
   EXPECT_EQ(r.status, 2) << r.output;
@@ -56,17 +59,17 @@ TEST_P(BadRunInput, ExitsTwoBeforeWritingAnything) {
 
 INSTANTIATE_TEST_SUITE_P(
     Table, BadRunInput,
-    ::testing::Values(BadRun{"run /nonexistent.json", "'/nonexistent.json': cannot open the file"},
-                      BadRun{"run " + example("dam_break_2d.json") + " --set material.colour=red", "material.colour"},
-                      BadRun{"run " + example("dam_break_2d.json") + " --set material.eta=-1", "material.eta"},
-                      BadRun{"run " + example("dam_break_2d.json") + " --set resolution.r0=0", "resolution.r0"},
-                      BadRun{"run " + example("dam_break_2d.json") + " --set fluid.0.max=[0.0,0.2]", "fluid.0.max"},
-                      BadRun{"run " + example("dam_break_2d.json") + " --set fluid.0.max=[0.1,0.9]",
+    ::testing::Values(BadRun{"missing_file", "run /nonexistent.json", "'/nonexistent.json': cannot open the file"},
+                      BadRun{"unknown_key", "run " + example("dam_break_2d.json") + " --set material.colour=red", "material.colour"},
+                      BadRun{"negative_viscosity", "run " + example("dam_break_2d.json") + " --set material.eta=-1", "material.eta"},
+                      BadRun{"zero_r0", "run " + example("dam_break_2d.json") + " --set resolution.r0=0", "resolution.r0"},
+                      BadRun{"empty_fluid_block", "run " + example("dam_break_2d.json") + " --set fluid.0.max=[0.0,0.2]", "fluid.0.max"},
+                      BadRun{"fluid_outside_domain", "run " + example("dam_break_2d.json") + " --set fluid.0.max=[0.1,0.9]",
                              "outside the domain"},
-                      BadRun{"run " + example("dam_break_2d.json") + " --set time.end=abc", "time.end"},
-                      BadRun{"run " + example("dam_break_2d.json") + " --set noequals", "key.path=value"},
-                      BadRun{"run " + example("dam_break_2d.json") + " --threads 0", "threads"}),
-    [](const auto& info) { return "case" + std::to_string(info.index); });
+                      BadRun{"wrong_type", "run " + example("dam_break_2d.json") + " --set time.end=abc", "time.end"},
+                      BadRun{"malformed_set", "run " + example("dam_break_2d.json") + " --set noequals", "key.path=value"},
+                      BadRun{"zero_threads", "run " + example("dam_break_2d.json") + " --threads 0", "threads"}),
+    [](const auto& info) { return info.param.name; });
 
 TEST(CommandLine, InvalidJsonNamesTheFile) {
   const fs::path scene = fs::temp_directory_path() / "fibresph_broken.json";

@@ -47,6 +47,7 @@ struct BadScene {
   std::vector<std::string> overrides;
   std::string raw;  // replaces the scene text when not empty
   std::string expected;  // in the message
+  friend void PrintTo(const BadScene& c, std::ostream* os) { *os << "expects: " << c.expected; }
 };
 
 class BadInput : public ::testing::TestWithParam<BadScene> {};

@@ -1,5 +1,6 @@
 #pragma once
 // Builds a simulation from one of the example scenes, with --set style overrides, for tests.
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -9,6 +10,13 @@
 #include "sim/simulation.hpp"
 
 namespace fibresph::testing {
+
+// A measured value for RecordProperty, in a form that keeps tiny numbers readable.
+inline std::string scientific(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3e", value);
+  return text;
+}
 
 inline std::string example_path(const std::string& name) { return std::string(FIBRESPH_SOURCE_DIR) + "/examples/" + name; }
 

@@ -35,8 +35,8 @@ TEST(DamBreak, FrontFollowsMartinAndMoyce) {
       best_shift = shift;
     }
   }
-  RecordProperty("front_error", std::to_string(best_error));
-  RecordProperty("time_shift", std::to_string(best_shift));
+  RecordProperty("front_error", testing::scientific(best_error));
+  RecordProperty("time_shift", testing::scientific(best_shift));
   EXPECT_LE(best_error, 0.10) << "best shift " << best_shift;
 }
 

@@ -35,8 +35,8 @@ void check_tank(const std::string& example) {
     }
   bottom = bottom / count + rho * g * r0 / 2;
   const double expected = rho * g * H;
-  ::testing::Test::RecordProperty("bottom_pressure_error", std::to_string((bottom - expected) / expected));
-  ::testing::Test::RecordProperty("spurious_speed", std::to_string(worst_speed / speed_scale));
+  ::testing::Test::RecordProperty("bottom_pressure_error", testing::scientific((bottom - expected) / expected));
+  ::testing::Test::RecordProperty("spurious_speed", testing::scientific(worst_speed / speed_scale));
   EXPECT_NEAR(bottom / expected, 1.0, 0.01);
   EXPECT_LE(worst_speed, 1e-3 * speed_scale);
   EXPECT_EQ(q.fluid_count, fluid);

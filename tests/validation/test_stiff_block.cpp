@@ -23,8 +23,8 @@ TEST_P(StiffBlock, StaysAtRest) {
   }
   const auto& q = sim->particles();
   const double drift = (q.position.leftCols(q.fluid_count) - start.leftCols(q.fluid_count)).colwise().norm().maxCoeff();
-  RecordProperty("max_speed", std::to_string(worst_speed));
-  RecordProperty("max_displacement_over_r0", std::to_string(drift / sim->settings().r0));
+  RecordProperty("max_speed", testing::scientific(worst_speed));
+  RecordProperty("max_displacement_over_r0", testing::scientific(drift / sim->settings().r0));
   EXPECT_LE(worst_speed, 1e-4 * std::sqrt(g * H));
   EXPECT_LE(drift, 0.01 * sim->settings().r0);
 }
