@@ -1,3 +1,3 @@
-# Shapes and seeding. CGAL (issue 3) will be confined to one 2D and one 3D .cpp here.
-add_library(fibresph_geometry STATIC shapes.cpp seeding.cpp)
-target_link_libraries(fibresph_geometry PUBLIC fibresph_sim)
+# Shapes and seeding. CGAL is confined to solid_2d.cpp (2D Boolean operations).
+add_library(fibresph_geometry STATIC shapes.cpp seeding.cpp solid_2d.cpp wall_layers_2d.cpp)
+target_link_libraries(fibresph_geometry PUBLIC fibresph_sim PRIVATE CGAL::CGAL)
