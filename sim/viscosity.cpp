@@ -139,9 +139,9 @@ ViscousReport ViscousPredictor<D>::predict(ParticleSet<D>& particles, const Neig
   }
   const bool iterate = !settings_.rheology.is_newtonian() && settings_.picard_iterations > 1;
   VecArray<D> previous;
-  // The pair-strain mean reads the velocity and gradient the viscosity is lagged from.
-  VecArray<D> strain_velocity = particles.velocity;
-  strain_velocity_ = &strain_velocity;
+  // The pair-strain mean reads the velocity and gradient the viscosity is lagged from: u_n, then
+  // u* of the previous sweep (the assembly reads u* before the solve overwrites it).
+  strain_velocity_ = &particles.velocity;
   strain_gradient_ = &gradient;
   for (int sweep = 0; sweep < settings_.picard_iterations; ++sweep) {
     if (iterate) previous = u_star.leftCols(n);
@@ -158,7 +158,7 @@ ViscousReport ViscousPredictor<D>::predict(ParticleSet<D>& particles, const Neig
       particles.shear_rate[a] = shear_rate(gradient[a]);
       particles.effective_viscosity[a] = settings_.rheology.effective_viscosity(particles.shear_rate[a]);
     }
-    strain_velocity.leftCols(n) = u_star.leftCols(n);
+    strain_velocity_ = &u_star;
     const double scale = std::max(u_star.leftCols(n).norm(), 1e-300);
     if ((u_star.leftCols(n) - previous).norm() / scale < settings_.picard_tolerance) break;
   }
