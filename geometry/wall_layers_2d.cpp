@@ -1,5 +1,6 @@
 #include "geometry/wall_layers_2d.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
