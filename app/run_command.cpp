@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
 
 #include "app/progress.hpp"
@@ -11,6 +12,7 @@
 #include "io/metrics.hpp"
 #include "io/scene.hpp"
 #include "io/vtk_writers.hpp"
+#include "postproc/casting_metrics.hpp"
 #include "sim/simulation.hpp"
 
 namespace fibresph::app {
@@ -23,10 +25,15 @@ namespace {
 template <int D>
 class RunFolderWriter final : public SimulationObserver<D> {
  public:
-  RunFolderWriter(const fs::path& dir, Progress& progress)
-      : series_(dir, "particles"), metrics_(dir / "metrics.csv"), progress_(progress) {}
-  void on_step(const StepRecord& r) override {
-    metrics_.write(r);
+  // Extra metrics.csv columns, computed from the particles after every step (a casting's fill).
+  using ExtraColumns = std::function<std::vector<double>(const ParticleSet<D>&)>;
+
+  RunFolderWriter(const fs::path& dir, Progress& progress, std::vector<std::string> extra_names = {},
+                  ExtraColumns extra = {})
+      : series_(dir, "particles"), metrics_(dir / "metrics.csv", std::move(extra_names)), extra_(std::move(extra)),
+        progress_(progress) {}
+  void on_step(const ParticleSet<D>& particles, const StepRecord& r) override {
+    metrics_.write(r, extra_ ? extra_(particles) : std::vector<double>{});
     progress_.update(r.time, r.step, r.dt, r.wall_seconds);
   }
   void on_frame(const ParticleSet<D>& particles, const StepRecord& r, bool) override {
@@ -37,13 +44,46 @@ class RunFolderWriter final : public SimulationObserver<D> {
  private:
   io::ParticleSeries series_;
   io::MetricsWriter metrics_;
+  ExtraColumns extra_;
   Progress& progress_;
 };
 
+// A folder that holds a previous run is only reused with --overwrite.
+void prepare_folder(const fs::path& dir, bool overwrite) {
+  const char* owned[] = {"particles.pvd", "particles", "metrics.csv", "scene.json"};
+  bool previous = false;
+  for (const char* name : owned) previous = previous || fs::exists(dir / name);
+  if (previous && !overwrite)
+    throw io::SceneError("output folder '" + dir.string() +
+                         "' already holds a run (particles.pvd, metrics.csv); pass --overwrite or choose another --out");
+  if (fs::exists(dir) && !fs::is_directory(dir))
+    throw io::SceneError("output path '" + dir.string() + "' exists and is not a folder");
+  if (previous)
+    for (const char* name : owned) fs::remove_all(dir / name);
+  fs::create_directories(dir);
+}
+
 template <int D>
 int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& options) {
-  auto setup = io::make_setup<D>(scene);
-  ParticleSet<D> particles = geometry::seed_particles(setup.seeding);
+  // Everything that can refuse the input happens before the output folder is touched.
+  io::SceneSetup<D> setup;
+  ParticleSet<D> particles;
+  try {
+    setup = io::make_setup<D>(scene);
+    particles = geometry::seed_particles(setup.seeding);
+    prepare_folder(dir, options.overwrite);
+  } catch (const io::SceneError& error) {
+    std::fprintf(stderr, "fibresph: error: %s\n", error.what());
+    return 2;
+  } catch (const std::invalid_argument& error) {
+    std::fprintf(stderr, "fibresph: error: scene '%s': %s\n", scene.source.c_str(), error.what());
+    return 2;
+  } catch (const fs::filesystem_error& error) {
+    std::fprintf(stderr, "fibresph: error: %s\n", error.what());
+    return 2;
+  }
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  io::write_text_atomically(dir / "scene.json", scene.resolved.dump(2) + "\n");
   const int count = particles.size();
   const int fluid = particles.fluid_count;
   Simulation<D> simulation(setup.settings, std::move(particles));
@@ -51,7 +91,21 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
   progress.message("fibresph: " + scene.name + " (" + std::to_string(D) + "D): " + std::to_string(fluid) +
                    " fluid and " + std::to_string(count - fluid) + " boundary particles, " +
                    std::to_string(omp_get_max_threads()) + " thread(s)");
-  RunFolderWriter<D> writer(dir, progress);
+  std::vector<std::string> extra_names;
+  typename RunFolderWriter<D>::ExtraColumns extra;
+  if constexpr (D == 2) {
+    auto casting = std::make_shared<postproc::CastingMetrics>(setup.seeding.casting, setup.seeding.r0, setup.seeding.layers,
+                                                              setup.settings.domain.lower, setup.settings.domain.upper);
+    if (casting->active()) {
+      extra_names = postproc::CastingMetrics::columns();
+      extra = [casting](const ParticleSet<2>& particles) {
+        const auto s = casting->sample(particles);
+        return std::vector<double>{s.mould_fill_fraction, s.mould_fill_level, s.hopper_mass, s.front_y,
+                                   static_cast<double>(s.leaked)};
+      };
+    }
+  }
+  RunFolderWriter<D> writer(dir, progress, extra_names, extra);
   try {
     simulation.run(writer);
   } catch (const InstabilityError& error) {
@@ -69,21 +123,6 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
   return 0;
 }
 
-// A folder that holds a previous run is only reused with --overwrite.
-void prepare_folder(const fs::path& dir, bool overwrite) {
-  const char* owned[] = {"particles.pvd", "particles", "metrics.csv", "scene.json"};
-  bool previous = false;
-  for (const char* name : owned) previous = previous || fs::exists(dir / name);
-  if (previous && !overwrite)
-    throw io::SceneError("output folder '" + dir.string() +
-                         "' already holds a run (particles.pvd, metrics.csv); pass --overwrite or choose another --out");
-  if (fs::exists(dir) && !fs::is_directory(dir))
-    throw io::SceneError("output path '" + dir.string() + "' exists and is not a folder");
-  if (previous)
-    for (const char* name : owned) fs::remove_all(dir / name);
-  fs::create_directories(dir);
-}
-
 }  // namespace
 
 int run_command(const RunOptions& options) {
@@ -92,16 +131,10 @@ int run_command(const RunOptions& options) {
   try {
     scene = io::load_scene(options.scene, options.overrides);
     dir = options.out.empty() ? fs::path("runs") / scene.name : fs::path(options.out);
-    prepare_folder(dir, options.overwrite);
   } catch (const io::SceneError& error) {
     std::fprintf(stderr, "fibresph: error: %s\n", error.what());
     return 2;
-  } catch (const fs::filesystem_error& error) {
-    std::fprintf(stderr, "fibresph: error: %s\n", error.what());
-    return 2;
   }
-  if (options.threads > 0) omp_set_num_threads(options.threads);
-  io::write_text_atomically(dir / "scene.json", scene.resolved.dump(2) + "\n");
   return scene.dimension == 2 ? run_scene<2>(scene, dir, options) : run_scene<3>(scene, dir, options);
 }
 

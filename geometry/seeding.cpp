@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "geometry/casting_2d.hpp"
+
 namespace fibresph::geometry {
 
 namespace {
@@ -123,6 +125,24 @@ ParticleSet<D> seed_particles(const SeedingInput<D>& input) {
       if (!outside || open) continue;
       const double depth = towards_fluid.norm();
       boundary.push_back({x, towards_fluid / depth, depth, static_cast<int>(w)});
+    }
+  }
+
+  if constexpr (D == 2) {
+    if (!input.casting.empty()) {
+      const auto casting = build_casting(input.casting, r0, input.layers, input.lattice_origin);
+      for (const auto& x : fluid)
+        if (casting.solid.contains(x) || distance_to_boundary(casting.surface, x) < 0.5 * r0 * (1.0 - 1e-9))
+          throw std::invalid_argument("a fluid block reaches into a wall of the casting geometry (mould, hopper, cut-out or polygon)");
+      for (const auto& x : casting.fluid) {
+        fluid.push_back(x);
+        fluid_velocity.push_back(Vec<D>::Zero());
+      }
+      const int first = static_cast<int>(input.walls.size());
+      for (std::size_t k = 0; k < casting.boundary.size(); ++k) {
+        const auto& seed = casting.boundary[k];
+        boundary.push_back({seed.position, seed.normal, seed.depth, first + casting.boundary_wall[k]});
+      }
     }
   }
 

@@ -16,6 +16,8 @@ struct SeedingInput {
   int layers = 3;  // boundary layers behind each wall face
   std::vector<BoxWall<D>> walls;
   std::vector<FluidBlock<D>> fluid;
+  Casting2D casting;     // 2D only: moulds, hoppers, cut-outs, polygons (walls after the boxes)
+  Vec<D> lattice_origin = Vec<D>::Zero();  // fluid lattice points are origin + (i + 1/2) r0
 };
 
 // Number of boundary layers that fill a kernel support of radius `support`.

@@ -15,10 +15,16 @@ const char* MetricsWriter::header() {
          "free_surface_particles,wall_seconds\n";
 }
 
-MetricsWriter::MetricsWriter(const std::filesystem::path& path) : path_(path) {
+MetricsWriter::MetricsWriter(const std::filesystem::path& path, std::vector<std::string> extra_columns)
+    : path_(path), extra_(extra_columns.size()) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND, 0644);
   if (fd_ < 0) throw std::runtime_error("cannot open '" + path.string() + "': " + std::strerror(errno));
-  const std::string h = header();
+  std::string h = header();
+  if (!extra_columns.empty()) {
+    h.pop_back();
+    for (const auto& c : extra_columns) h += "," + c;
+    h += "\n";
+  }
   if (::write(fd_, h.data(), h.size()) != static_cast<ssize_t>(h.size()))
     throw std::runtime_error("cannot write '" + path.string() + "'");
 }
@@ -27,11 +33,15 @@ MetricsWriter::~MetricsWriter() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void MetricsWriter::write(const StepRecord& r) {
-  char line[512];
-  const int length = std::snprintf(line, sizeof line, "%.10g,%ld,%.6g,%.8g,%.8g,%d,%.3e,%d,%d,%.3f\n", r.time, r.step,
-                                   r.dt, r.kinetic_energy, r.max_speed, r.ppe_iterations, r.ppe_residual,
-                                   r.viscous_iterations, r.free_surface_count, r.wall_seconds);
+void MetricsWriter::write(const StepRecord& r, const std::vector<double>& extra) {
+  if (extra.size() != extra_) throw std::logic_error("metrics row has the wrong number of extra values");
+  char line[1024];
+  int length = std::snprintf(line, sizeof line, "%.10g,%ld,%.6g,%.8g,%.8g,%d,%.3e,%d,%d,%.3f", r.time, r.step, r.dt,
+                             r.kinetic_energy, r.max_speed, r.ppe_iterations, r.ppe_residual, r.viscous_iterations,
+                             r.free_surface_count, r.wall_seconds);
+  for (double value : extra)
+    length += std::snprintf(line + length, sizeof line - length, ",%.8g", value);
+  length += std::snprintf(line + length, sizeof line - length, "\n");
   if (::write(fd_, line, length) != length) throw std::runtime_error("cannot write '" + path_.string() + "'");
 }
 

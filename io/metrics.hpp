@@ -3,6 +3,7 @@
 // appending, so a run killed at any moment leaves only whole rows.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "sim/simulation.hpp"
 
@@ -10,17 +11,19 @@ namespace fibresph::io {
 
 class MetricsWriter {
  public:
-  explicit MetricsWriter(const std::filesystem::path& path);
+  // extra_columns follow the standard ones; write() then takes one value for each.
+  explicit MetricsWriter(const std::filesystem::path& path, std::vector<std::string> extra_columns = {});
   ~MetricsWriter();
   MetricsWriter(const MetricsWriter&) = delete;
   MetricsWriter& operator=(const MetricsWriter&) = delete;
 
-  void write(const StepRecord& record);
+  void write(const StepRecord& record, const std::vector<double>& extra = {});
   static const char* header();
 
  private:
   int fd_ = -1;
   std::filesystem::path path_;
+  std::size_t extra_ = 0;
 };
 
 }  // namespace fibresph::io

@@ -4,8 +4,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
+#include "geometry/casting_2d.hpp"
+#include "geometry/solid_2d.hpp"
 #include "io/scene_schema.hpp"
 #include "sim/kernel.hpp"
 
@@ -88,6 +91,15 @@ void check_value(const std::string& source, const std::string& key, const KeySpe
     case KeyType::object_list:
       if (!value.is_array()) bad("must be a list of objects");
       break;
+    case KeyType::point_list:
+      if (!value.is_array() || value.size() < 3) bad("must be a list of at least three points");
+      for (const auto& point : value) {
+        if (!point.is_array() || static_cast<int>(point.size()) != dimension)
+          bad("must hold points of " + std::to_string(dimension) + " numbers");
+        for (const auto& x : point)
+          if (!x.is_number() || !std::isfinite(x.get<double>())) bad("must hold finite numbers only");
+      }
+      break;
   }
 }
 
@@ -161,6 +173,68 @@ void resolve_object(const std::string& source, const json& in, json& out, const 
 
 std::vector<double> vec(const json& v) { return v.get<std::vector<double>>(); }
 
+// The 2D casting shapes: names, dimension, and the checks of section "bad geometry" of issue 3.
+void check_casting(const std::string& source, json& s, int d, double r0, double support, const std::vector<double>& lo,
+                   const std::vector<double>& hi) {
+  const char* lists[] = {"moulds", "hoppers", "cutouts", "polygons"};
+  const char* singular[] = {"mould", "hopper", "cutout", "polygon"};
+  for (int l = 0; l < 4; ++l)
+    for (std::size_t i = 0; i < s[lists[l]].size(); ++i) {
+      json& item = s[lists[l]][i];
+      if (d != 2)
+        fail(source, std::string(lists[l]) + "." + std::to_string(i),
+             "moulds, hoppers, cut-outs and polygons are 2D shapes so far; this scene is 3D");
+      if (item["name"].get<std::string>().empty()) item["name"] = singular[l] + std::to_string(i);
+    }
+  const double t = geometry::casting_wall_thickness(r0, geometry::layers_for_support(support, r0));
+  auto inside_domain = [&](double x0, double y0, double x1, double y1) {
+    return x0 >= lo[0] - 1e-12 && y0 >= lo[1] - 1e-12 && x1 <= hi[0] + 1e-12 && y1 <= hi[1] + 1e-12;
+  };
+  const std::string extent = " (walls " + show(t) + " m thick included) lies outside the domain " + show(s["domain"]["min"]) +
+                             " - " + show(s["domain"]["max"]);
+  for (std::size_t i = 0; i < s["moulds"].size(); ++i) {
+    const json& m = s["moulds"][i];
+    const auto a = vec(m["min"]), size = vec(m["size"]);
+    const std::string key = "moulds." + std::to_string(i);
+    if (!(size[0] > 0 && size[1] > 0)) fail(source, key + ".size", "value " + show(m["size"]) + " must be positive");
+    if (size[0] < 3 * r0 || size[1] < 3 * r0)
+      fail(source, key + ".size", "value " + show(m["size"]) + " is less than 3 r0 = " + show(3 * r0) + " m across");
+    if (!inside_domain(a[0] - t, a[1] - t, a[0] + size[0] + t, a[1] + size[1]))
+      fail(source, key, "mould '" + m["name"].get<std::string>() + "'" + extent);
+  }
+  for (std::size_t i = 0; i < s["cutouts"].size(); ++i) {
+    const json& c = s["cutouts"][i];
+    const auto centre = vec(c["centre"]);
+    const double radius = c["radius"];
+    const std::string key = "cutouts." + std::to_string(i);
+    for (const auto& m : s["moulds"]) {
+      const auto a = vec(m["min"]), size = vec(m["size"]);
+      const bool centre_inside = centre[0] > a[0] && centre[0] < a[0] + size[0] && centre[1] > a[1] && centre[1] < a[1] + size[1];
+      if (centre_inside && (centre[0] - radius < a[0] || centre[0] + radius > a[0] + size[0] || centre[1] - radius < a[1] ||
+                            centre[1] + radius > a[1] + size[1]))
+        fail(source, key + ".radius", "value " + show(c["radius"]) + " makes the cut-out reach outside mould '" +
+                                          m["name"].get<std::string>() + "' (cavity " + show(m["min"]) + " + " + show(m["size"]) + ")");
+    }
+    if (!inside_domain(centre[0] - radius, centre[1] - radius, centre[0] + radius, centre[1] + radius))
+      fail(source, key, "cut-out '" + c["name"].get<std::string>() + "' lies outside the domain");
+  }
+  for (std::size_t i = 0; i < s["hoppers"].size(); ++i) {
+    const json& h = s["hoppers"][i];
+    const std::string key = "hoppers." + std::to_string(i);
+    const double outlet = h["outlet_width"], top = h["top_width"], height = h["height"];
+    if (outlet < 3 * r0)
+      fail(source, key + ".outlet_width", "value " + show(h["outlet_width"]) + " is narrower than 3 r0 = " + show(3 * r0) +
+                                              " m: the mix could not pass the outlet");
+    if (top < outlet)
+      fail(source, key + ".top_width", "value " + show(h["top_width"]) + " is less than outlet_width " + show(h["outlet_width"]));
+    if (h["fill_height"].get<double>() > height)
+      fail(source, key + ".fill_height", "value " + show(h["fill_height"]) + " is above the hopper's height " + show(h["height"]));
+    const auto c = vec(h["outlet_centre"]);
+    if (!inside_domain(c[0] - 0.5 * top - t, c[1] - t, c[0] + 0.5 * top + t, c[1] + height))
+      fail(source, key, "hopper '" + h["name"].get<std::string>() + "'" + extent);
+  }
+}
+
 // Fills defaults that depend on other keys, then checks what single keys cannot.
 void finish(const std::string& source, json& s, int d) {
   if (!s.contains("gravity")) {
@@ -195,7 +269,9 @@ void finish(const std::string& source, json& s, int d) {
                                             show(2.0 * support) + " m)");
     }
   }
-  if (s["fluid"].empty()) fail(source, "fluid", "needs at least one fluid block");
+  check_casting(source, s, d, r0, support, lo, hi);
+  if (s["fluid"].empty() && s["hoppers"].empty())
+    fail(source, "fluid", "needs at least one fluid block (or a hopper that holds the mix)");
   for (std::size_t i = 0; i < s["fluid"].size(); ++i) {
     const std::string key = "fluid." + std::to_string(i);
     const auto bl = vec(s["fluid"][i]["min"]), bh = vec(s["fluid"][i]["max"]);
@@ -383,6 +459,15 @@ SceneSetup<D> make_setup(const Scene& scene) {
   c.shifting_coefficient = s["shifting"]["coefficient"];
   c.shifting_max = s["shifting"]["max_fraction"];
 
+  c.max_speed = s["guards"]["max_speed"];
+  if (c.max_speed == 0.0) {
+    double fastest = 0.0;
+    for (const auto& f : s["fluid"]) fastest = std::max(fastest, v(f["velocity"]).norm());
+    for (const auto& w : s["walls"]) fastest = std::max(fastest, v(w["velocity"]).norm());
+    const double diagonal = (v(s["domain"]["max"]) - v(s["domain"]["min"])).norm();
+    c.max_speed = 10.0 * (std::sqrt(2.0 * c.gravity.norm() * diagonal) + fastest);
+    if (c.max_speed == 0.0) c.max_speed = std::numeric_limits<double>::infinity();
+  }
   c.end_time = s["time"]["end"];
   c.alpha1 = s["time"]["alpha1"];
   c.alpha2 = s["time"]["alpha2"];
@@ -408,6 +493,44 @@ SceneSetup<D> make_setup(const Scene& scene) {
     g.walls.push_back(box);
   }
   for (const auto& f : s["fluid"]) g.fluid.push_back({v(f["min"]), v(f["max"]), v(f["velocity"])});
+  g.lattice_origin = v(s["domain"]["min"]);
+  if constexpr (D == 2) {
+    auto p2 = [](const json& x) { return Vec<2>(x[0].get<double>(), x[1].get<double>()); };
+    auto& casting = g.casting;
+    std::vector<WallCondition> conditions;
+    for (const auto& m : s["moulds"]) {
+      casting.moulds.push_back({m["name"], p2(m["min"]), p2(m["size"])});
+      conditions.push_back(wall_condition_from_name(m["condition"]));
+    }
+    for (const auto& h : s["hoppers"]) {
+      const Vec<2> c = p2(h["outlet_centre"]);
+      casting.hoppers.push_back({h["name"], c[0], c[1], h["outlet_width"], h["top_width"], h["height"], h["fill_height"],
+                                 h["gate_open_time"]});
+      conditions.push_back(wall_condition_from_name(h["condition"]));
+    }
+    for (const auto& cut : s["cutouts"]) {
+      casting.cutouts.push_back({cut["name"], p2(cut["centre"]), cut["radius"]});
+      conditions.push_back(wall_condition_from_name(cut["condition"]));
+    }
+    for (std::size_t i = 0; i < s["polygons"].size(); ++i) {
+      const json& p = s["polygons"][i];
+      geometry::PolygonWall2D polygon{p["name"], {}};
+      for (const auto& x : p["vertices"]) polygon.vertices.push_back(p2(x));
+      try {
+        geometry::Solid2D().add(polygon.vertices);
+      } catch (const std::invalid_argument& error) {
+        fail(scene.source, "polygons." + std::to_string(i) + ".vertices", error.what());
+      }
+      casting.polygons.push_back(polygon);
+      conditions.push_back(wall_condition_from_name(p["condition"]));
+    }
+    const auto walls = geometry::casting_walls(casting);
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      WallSettings<D> wall{walls[w].name, w < conditions.size() ? conditions[w] : WallCondition::no_slip, Vec<D>::Zero()};
+      wall.removed_at = walls[w].removed_at;
+      c.walls.push_back(wall);
+    }
+  }
   return setup;
 }
 

@@ -107,7 +107,35 @@ std::vector<KeySpec> build() {
       choice("walls[].condition", "no_slip", {"no_slip", "free_slip"}, "Velocity condition at the wall."),
       derived_vector("walls[].velocity", "m/s", "Tangential velocity of the wall surface (a lid, a belt); default 0."),
 
-      list("fluid", true, "Blocks of fluid, each filled with particles on a lattice of spacing r0."),
+      list("moulds", false, "2D: open-topped moulds (the paper's 200 x 200 mm section), walls built with CGAL, 2 x layers x r0 thick."),
+      text("moulds[].name", "", "Name used in messages and metrics; default mould<index>."),
+      vector("moulds[].min", json(), "m", "Lower left corner of the mould cavity."),
+      vector("moulds[].size", json(), "m", "Width and height of the cavity."),
+      choice("moulds[].condition", "no_slip", {"no_slip", "free_slip"}, "Velocity condition at the mould walls."),
+
+      list("hoppers", false, "2D: hoppers with straight sides and a bottom outlet, holding the mix at t = 0."),
+      text("hoppers[].name", "", "Name used in messages and metrics; default hopper<index>."),
+      vector("hoppers[].outlet_centre", json(), "m", "Centre of the outlet opening (its height is the outlet's)."),
+      positive("hoppers[].outlet_width", json(), "m", "Width of the outlet opening (at least 3 r0)."),
+      positive("hoppers[].top_width", json(), "m", "Width at the top (>= outlet_width; equal for vertical sides)."),
+      positive("hoppers[].height", json(), "m", "Height of the sides above the outlet."),
+      number("hoppers[].fill_height", 0.0, "m", "Height of the mix above the outlet at t = 0; 0 = just enough to fill the moulds.", 0.0),
+      number("hoppers[].gate_open_time", 0.0, "s", "A gate closes the outlet until this time; 0 = no gate (the mix is released at t = 0).", 0.0),
+      choice("hoppers[].condition", "no_slip", {"no_slip", "free_slip"}, "Velocity condition at the hopper walls."),
+
+      list("cutouts", false, "2D: solid circular cut-outs (duct formers), e.g. the paper's 90 mm circle at the mould centre."),
+      text("cutouts[].name", "", "Name used in messages; default cutout<index>."),
+      vector("cutouts[].centre", json(), "m", "Centre of the circle."),
+      positive("cutouts[].radius", json(), "m", "Radius of the circle."),
+      choice("cutouts[].condition", "no_slip", {"no_slip", "free_slip"}, "Velocity condition at the cut-out surface."),
+
+      list("polygons", false, "2D: solid walls of the user's own shape, each a simple polygon."),
+      text("polygons[].name", "", "Name used in messages; default polygon<index>."),
+      {"polygons[].vertices", KeyType::point_list, json(), true, {}, {}, false, {}, "m",
+       "Corners of the polygon in order (either orientation), at least three; it must not cross itself."},
+      choice("polygons[].condition", "no_slip", {"no_slip", "free_slip"}, "Velocity condition at the polygon surface."),
+
+      list("fluid", false, "Blocks of fluid, each filled with particles on a lattice of spacing r0 (needed unless a hopper holds the mix)."),
       vector("fluid[].min", json(), "m", "Lower corner of the block."),
       vector("fluid[].max", json(), "m", "Upper corner of the block."),
       derived_vector("fluid[].velocity", "m/s", "Initial velocity of the block; default 0."),
@@ -143,6 +171,10 @@ std::vector<KeySpec> build() {
       number("pressure.free_surface_threshold", 0.0, "-",
              "Free surface where div r is below this; 0 = 1.5 (2D) / 2.4 (3D) (Lind et al. 2012).", 0.0, 3.0),
 
+      number("guards.max_speed", 0.0, "m/s",
+             "A fluid particle faster than this ends the run as unstable (exit 3); 0 = 10 x (sqrt(2 |g| L) + the fastest initial or wall speed), L the domain diagonal.",
+             0.0),
+
       boolean("shifting.enabled", false, "Fickian particle shifting (Lind et al. 2012), off in unyielded plugs."),
       positive("shifting.coefficient", 2.0, "-", "A in D = A h |u| dt.", 100.0),
       positive("shifting.max_fraction", 0.2, "-", "Largest shift per step as a fraction of r0.", 1.0),
@@ -159,6 +191,7 @@ std::string type_name(const KeySpec& k) {
     case KeyType::flags: return "list of booleans";
     case KeyType::faces: return "list of faces";
     case KeyType::object_list: return "list of objects";
+    case KeyType::point_list: return "list of points";
   }
   return "?";
 }

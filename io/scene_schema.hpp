@@ -9,7 +9,7 @@
 
 namespace fibresph::io {
 
-enum class KeyType { number, integer, boolean, string, vector, flags, faces, object_list };
+enum class KeyType { number, integer, boolean, string, vector, flags, faces, object_list, point_list };
 
 struct KeySpec {
   std::string path;  // dotted; "[]" marks the items of a list: "walls[].condition"

@@ -46,7 +46,7 @@ void check_step(const ParticleSet<D>& particles, const SimulationSettings<D>& se
            << report.viscous.iterations << " iterations";
     throw InstabilityError(step, time, "viscous solve failed", {}, detail.str());
   }
-  std::vector<int> bad_value, outside;
+  std::vector<int> bad_value, outside, runaway;
   std::string first_quantity;
   for (int a = 0; a < particles.fluid_count; ++a) {
     const bool finite = particles.position.col(a).allFinite() && particles.velocity.col(a).allFinite() &&
@@ -58,6 +58,8 @@ void check_step(const ParticleSet<D>& particles, const SimulationSettings<D>& se
       if (bad_value.size() < shown) bad_value.push_back(a);
     } else if (!settings.domain.contains(particles.position.col(a)) && outside.size() < shown) {
       outside.push_back(a);
+    } else if (settings.max_speed > 0.0 && particles.velocity.col(a).norm() > settings.max_speed && runaway.size() < shown) {
+      runaway.push_back(a);
     }
   }
   if (!bad_value.empty()) throw InstabilityError(step, time, "non-finite " + first_quantity, bad_value, "");
@@ -68,6 +70,14 @@ void check_step(const ParticleSet<D>& particles, const SimulationSettings<D>& se
     for (int k = 0; k < D; ++k) detail << (k ? ", " : "") << x[k];
     detail << ") m";
     throw InstabilityError(step, time, "particles left the domain", outside, detail.str());
+  }
+  if (!runaway.empty()) {
+    // Far above any speed gravity can give in this domain: the step is blowing up, even while
+    // the values are still finite and dt shrinks to follow them.
+    std::ostringstream detail;
+    detail << "|u| = " << particles.velocity.col(runaway.front()).norm() << " m/s, above guards.max_speed = "
+           << settings.max_speed << " m/s";
+    throw InstabilityError(step, time, "runaway speed", runaway, detail.str());
   }
 }
 

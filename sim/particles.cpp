@@ -23,6 +23,37 @@ void ParticleSet<D>::finalise() {
   pressure_gradient = VecArray<D>::Zero(D, fluid_count);
 }
 
+template <int D>
+int ParticleSet<D>::remove_wall_particles(int wall) {
+  const int n = fluid_count, nb = boundary_count();
+  int kept = 0;
+  for (int k = 0; k < nb; ++k) {
+    if (wall_index[k] == wall) continue;
+    const int from = n + k, to = n + kept;
+    position.col(to) = position.col(from);
+    velocity.col(to) = velocity.col(from);
+    mass[to] = mass[from];
+    density[to] = density[from];
+    pressure[to] = pressure[from];
+    kind[to] = kind[from];
+    wall_normal.col(kept) = wall_normal.col(k);
+    wall_depth[kept] = wall_depth[k];
+    wall_index[kept] = wall_index[k];
+    ++kept;
+  }
+  const int total = n + kept;
+  position.conservativeResize(D, total);
+  velocity.conservativeResize(D, total);
+  mass.conservativeResize(total);
+  density.conservativeResize(total);
+  pressure.conservativeResize(total);
+  kind.resize(total);
+  wall_normal.conservativeResize(D, kept);
+  wall_depth.conservativeResize(kept);
+  wall_index.resize(kept);
+  return nb - kept;
+}
+
 template struct ParticleSet<2>;
 template struct ParticleSet<3>;
 

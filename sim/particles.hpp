@@ -44,6 +44,8 @@ struct ParticleSet {
 
   // Allocates the per-fluid arrays once the particle counts are final.
   void finalise();
+  // Takes out the boundary particles of one wall (a gate that opens); returns how many.
+  int remove_wall_particles(int wall);
 };
 
 }  // namespace fibresph

@@ -1,5 +1,6 @@
 #include "sim/pressure.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace fibresph {
@@ -42,23 +43,38 @@ PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const Nei
   const int n = particles.fluid_count;
   unknown_.assign(n, -1);
   field_.resize(n);
-  int unknowns = 0;
-  bool any_dirichlet = false;
-  for (int a = 0; a < n; ++a) {
-    if (particles.free_surface[a]) {
-      any_dirichlet = true;
-      field_[a] = increment ? -particles.pressure[a] : 0.0;  // p = 0 on the free surface
-    } else {
-      unknown_[a] = unknowns++;
-      field_[a] = 0.0;
+  for (int a = 0; a < n; ++a) field_[a] = particles.free_surface[a] ? (increment ? -particles.pressure[a] : 0.0) : 0.0;
+  // A group of fluid particles with no free-surface particle among them (a tank with a lid, a
+  // drop squeezed against a wall, a particle touching walls only) leaves the PPE without a
+  // pressure level there, and the matrix singular. Each such group keeps its level at one of its
+  // particles: the pure Neumann problem, group by group (union-find over fluid pairs).
+  std::vector<int> group(n);
+  for (int a = 0; a < n; ++a) group[a] = a;
+  auto root = [&](int a) {
+    while (group[a] != a) a = group[a] = group[group[a]];
+    return a;
+  };
+  for (int a = 0; a < n; ++a)
+    for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
+      const int b = neighbours.neighbour(p);
+      if (b < n) {
+        const int ra = root(a), rb = root(b);
+        if (ra != rb) group[std::max(ra, rb)] = std::min(ra, rb);
+      }
     }
-  }
-  if (!any_dirichlet && n > 0) {
-    // Pure Neumann problem: fix the pressure level at one particle.
-    unknown_[0] = -1;
-    field_[0] = increment ? 0.0 : particles.pressure[0];
-    for (int a = 1; a < n; ++a) unknown_[a] -= 1;
-    --unknowns;
+  std::vector<char> has_level(n, 0);
+  for (int a = 0; a < n; ++a)
+    if (particles.free_surface[a]) has_level[root(a)] = 1;
+  int unknowns = 0;
+  for (int a = 0; a < n; ++a) {
+    const int r = root(a);
+    if (particles.free_surface[a]) continue;
+    if (!has_level[r]) {
+      has_level[r] = 1;  // the group's first particle fixes its level
+      field_[a] = increment ? 0.0 : particles.pressure[a];
+      continue;
+    }
+    unknown_[a] = unknowns++;
   }
   report.unknowns = unknowns;
   std::vector<int> start(n + 1, 0);

@@ -1,6 +1,7 @@
 #pragma once
 // Everything the solver needs to know about a scene, as plain values. io/scene fills it from the
 // scene file; sim/ never reads files.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,8 @@ struct WallSettings {
   std::string name;
   WallCondition condition = WallCondition::no_slip;
   Vec<D> velocity = Vec<D>::Zero();  // tangential motion of a rigid wall (a lid, a belt) [m/s]
+  // A gate: its particles are taken out at this time, opening what it closed [s].
+  double removed_at = std::numeric_limits<double>::infinity();
 };
 
 template <int D>
@@ -67,6 +70,7 @@ struct SimulationSettings {
   bool laplacian_correction = true;
   int laplacian_sweeps = 20;
   double laplacian_tolerance = 1e-6;  // relative change of p between sweeps
+  double max_speed = 0.0;  // a fluid particle faster than this ends the run as unstable; 0 = no limit
   double free_surface_threshold = 0.0;  // div r below this marks a free-surface particle; 0 = 1.5 (2D) / 2.4 (3D)
 
   bool shifting = false;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fibresph {
 
@@ -31,7 +32,28 @@ void Simulation<D>::fill_record(const StepReport& report) {
 }
 
 template <int D>
+void Simulation<D>::open_gates() {
+  opened_.resize(settings_.walls.size(), false);
+  for (std::size_t w = 0; w < settings_.walls.size(); ++w)
+    if (!opened_[w] && settings_.walls[w].removed_at <= time_ * (1.0 + 1e-12)) {
+      particles_.remove_wall_particles(static_cast<int>(w));
+      stepper_.particles_changed();
+      opened_[w] = true;
+    }
+}
+
+template <int D>
+double Simulation<D>::next_gate_time() const {
+  double next = std::numeric_limits<double>::infinity();
+  for (std::size_t w = 0; w < settings_.walls.size(); ++w)
+    if ((w >= opened_.size() || !opened_[w]) && settings_.walls[w].removed_at > time_)
+      next = std::min(next, settings_.walls[w].removed_at);
+  return next;
+}
+
+template <int D>
 StepRecord Simulation<D>::take_step(double max_dt) {
+  max_dt = std::min(max_dt, next_gate_time() - time_);
   StepReport report;
   try {
     report = stepper_.step(max_dt);
@@ -47,7 +69,10 @@ StepRecord Simulation<D>::take_step(double max_dt) {
 
 template <int D>
 void Simulation<D>::advance(double until) {
-  while (time_ < until * (1.0 - 1e-12)) take_step(until - time_);
+  while (time_ < until * (1.0 - 1e-12)) {
+    open_gates();
+    take_step(until - time_);
+  }
 }
 
 template <int D>
@@ -64,6 +89,7 @@ void Simulation<D>::run(SimulationObserver<D>& observer) {
   Eigen::VectorXd good_pressure;
   StepRecord good_record = record_;
   while (time_ < end * (1.0 - 1e-12)) {
+    open_gates();
     good_position = particles_.position;
     good_velocity = particles_.velocity;
     good_pressure = particles_.pressure;
@@ -79,7 +105,7 @@ void Simulation<D>::run(SimulationObserver<D>& observer) {
       observer.on_frame(particles_, good_record, true);
       throw;
     }
-    observer.on_step(record_);
+    observer.on_step(particles_, record_);
     if (time_ >= next_frame * (1.0 - 1e-12)) {
       stepper_.refresh_diagnostics();
       observer.on_frame(particles_, record_, false);

@@ -25,7 +25,7 @@ template <int D>
 class SimulationObserver {
  public:
   virtual ~SimulationObserver() = default;
-  virtual void on_step(const StepRecord&) {}
+  virtual void on_step(const ParticleSet<D>&, const StepRecord&) {}
   // last_good: the frame is the state before a step that went unstable.
   virtual void on_frame(const ParticleSet<D>&, const StepRecord&, bool last_good) { (void)last_good; }
 };
@@ -54,6 +54,9 @@ class Simulation {
 
  private:
   StepRecord take_step(double max_dt);
+  // Gates whose time has come leave the particle set; steps end on the next gate time.
+  void open_gates();
+  double next_gate_time() const;
   void fill_record(const StepReport& report);
 
   SimulationSettings<D> settings_;
@@ -61,6 +64,7 @@ class Simulation {
   Stepper<D> stepper_;
   double time_ = 0.0;
   long step_ = 0;
+  std::vector<bool> opened_;  // per wall: a gate already taken out
   StepRecord record_;
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };

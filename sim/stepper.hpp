@@ -35,6 +35,9 @@ class Stepper {
   // boundary particles for the current positions, so that a written frame is self-consistent.
   void refresh_diagnostics();
 
+  // After particles were added or taken out (a gate opened).
+  void particles_changed() { volume_ = particles_.mass.cwiseQuotient(particles_.density); }
+
   const NeighbourList<D>& neighbours() const { return neighbours_; }
   const Kernel<D>& kernel() const { return kernel_; }
   const Eigen::VectorXd& volume() const { return volume_; }

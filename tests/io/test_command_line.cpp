@@ -68,6 +68,12 @@ INSTANTIATE_TEST_SUITE_P(
                              "outside the domain"},
                       BadRun{"wrong_type", "run " + example("dam_break_2d.json") + " --set time.end=abc", "time.end"},
                       BadRun{"malformed_set", "run " + example("dam_break_2d.json") + " --set noequals", "key.path=value"},
+                      BadRun{"cutout_larger_than_mould",
+                             "run " + example("paper/cutout_gap100_uhpscc1.json") + " --set cutouts.0.radius=0.12",
+                             "cutouts.0.radius"},
+                      BadRun{"hopper_cannot_fill_the_mould",
+                             "run " + example("paper/square_gap50_uhpscc1.json") + " --set hoppers.0.height=0.05",
+                             "less than the mould cavity"},
                       BadRun{"zero_threads", "run " + example("dam_break_2d.json") + " --threads 0", "threads"}),
     [](const auto& info) { return info.param.name; });
 

@@ -1,0 +1,52 @@
+#include "postproc/casting_metrics.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace fibresph::postproc {
+
+CastingMetrics::CastingMetrics(const geometry::Casting2D& casting, double r0, int layers, const Vec<2>& domain_min,
+                               const Vec<2>& domain_max)
+    : active_(!casting.moulds.empty() || !casting.hoppers.empty()), casting_(casting), domain_min_(domain_min),
+      domain_max_(domain_max) {
+  if (!active_) return;
+  // Gates are left out: once open, the mix passes where they stood.
+  geometry::Casting2D permanent = casting;
+  for (auto& h : permanent.hoppers) h.gate_open_time = 0.0;
+  auto built = geometry::build_casting(permanent, r0, layers, domain_min);
+  walls_ = std::move(built.solid);
+  cavity_area_ = built.mould_cavity_area;
+  for (const auto& m : casting.moulds) cavity_width_ += m.size[0];
+}
+
+std::vector<std::string> CastingMetrics::columns() {
+  return {"mould_fill_fraction", "mould_fill_level", "hopper_mass", "front_y", "leaked_particles"};
+}
+
+CastingSample CastingMetrics::sample(const ParticleSet<2>& q) const {
+  CastingSample out;
+  if (!active_) return out;
+  double in_mould = 0.0;
+  out.front_y = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < q.fluid_count; ++a) {
+    const Vec<2> x = q.position.col(a);
+    const double volume = q.mass[a] / q.density[a];
+    out.front_y = std::min(out.front_y, x[1]);
+    for (const auto& m : casting_.moulds)
+      if (x[0] >= m.lower[0] && x[0] <= m.lower[0] + m.size[0] && x[1] >= m.lower[1] && x[1] <= m.lower[1] + m.size[1])
+        in_mould += volume;
+    for (const auto& h : casting_.hoppers) {
+      const auto c = geometry::hopper_corners(h);
+      if (x[1] < h.outlet_y || x[1] > h.outlet_y + h.height) continue;
+      const double f = (x[1] - h.outlet_y) / h.height;
+      if (x[0] >= c[0][0] + f * (c[2][0] - c[0][0]) && x[0] <= c[1][0] + f * (c[3][0] - c[1][0])) out.hopper_mass += q.mass[a];
+    }
+    const bool outside = (x.array() < domain_min_.array()).any() || (x.array() > domain_max_.array()).any();
+    if (outside || walls_.contains(x)) ++out.leaked;
+  }
+  out.mould_fill_fraction = cavity_area_ > 0.0 ? in_mould / cavity_area_ : 0.0;
+  out.mould_fill_level = cavity_width_ > 0.0 ? in_mould / cavity_width_ : 0.0;
+  return out;
+}
+
+}  // namespace fibresph::postproc

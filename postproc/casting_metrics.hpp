@@ -1,0 +1,38 @@
+#pragma once
+// Per-step numbers of a casting (issue 3's metrics.csv columns), from the fluid particles and the
+// scene's shapes: how full the moulds are, how much mix is left in the hoppers, where the mix's
+// front is, and whether any particle has leaked into a wall or out of the domain.
+#include <string>
+#include <vector>
+
+#include "geometry/casting_2d.hpp"
+#include "sim/particles.hpp"
+
+namespace fibresph::postproc {
+
+struct CastingSample {
+  double mould_fill_fraction = 0.0;  // mix area in the mould cavities / cavity area
+  double mould_fill_level = 0.0;     // that area over the cavity width: an equivalent level [m]
+  double hopper_mass = 0.0;          // mix mass inside the hoppers [kg/m in 2D]
+  double front_y = 0.0;              // height of the lowest mix particle [m]
+  int leaked = 0;                    // mix particles inside a wall or outside the domain
+};
+
+class CastingMetrics {
+ public:
+  CastingMetrics(const geometry::Casting2D& casting, double r0, int layers, const Vec<2>& domain_min,
+                 const Vec<2>& domain_max);
+  bool active() const { return active_; }
+  static std::vector<std::string> columns();
+  CastingSample sample(const ParticleSet<2>& particles) const;
+  double cavity_area() const { return cavity_area_; }
+
+ private:
+  bool active_ = false;
+  geometry::Casting2D casting_;
+  geometry::Solid2D walls_;
+  double cavity_area_ = 0.0, cavity_width_ = 0.0;
+  Vec<2> domain_min_, domain_max_;
+};
+
+}  // namespace fibresph::postproc

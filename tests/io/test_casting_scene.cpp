@@ -1,0 +1,84 @@
+// Casting scenes (moulds, hoppers, cut-outs, polygons): what they resolve to, and the refusal of
+// geometry that cannot be built, with the key that is wrong.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "io/scene.hpp"
+
+namespace fibresph::io {
+namespace {
+
+std::string paper(const std::string& name) { return std::string(FIBRESPH_SOURCE_DIR) + "/examples/paper/" + name; }
+
+TEST(CastingScene, PaperSceneResolvesItsWalls) {
+  const Scene s = load_scene(paper("cutout_gap100_uhpscc1.json"));
+  const auto setup = make_setup<2>(s);
+  ASSERT_EQ(setup.settings.walls.size(), 3u);  // mould, hopper, cut-out
+  EXPECT_EQ(setup.settings.walls[0].name, "mould");
+  EXPECT_EQ(setup.settings.walls[2].name, "cutout");
+  EXPECT_EQ(setup.seeding.casting.cutouts.size(), 1u);
+  EXPECT_DOUBLE_EQ(setup.seeding.casting.hoppers[0].outlet_y, 0.3);
+}
+
+TEST(CastingScene, GateIsAWallThatOpens) {
+  const Scene s = load_scene(paper("square_gap50_uhpscc1.json"), {"hoppers.0.gate_open_time=0.2"});
+  const auto setup = make_setup<2>(s);
+  ASSERT_EQ(setup.settings.walls.size(), 3u);
+  EXPECT_EQ(setup.settings.walls.back().name, "hopper_gate");
+  EXPECT_DOUBLE_EQ(setup.settings.walls.back().removed_at, 0.2);
+}
+
+struct BadGeometry {
+  std::string name;
+  std::vector<std::string> overrides;
+  std::string key;
+  friend void PrintTo(const BadGeometry& c, std::ostream* os) { *os << c.key; }
+};
+
+class BadCastingGeometry : public ::testing::TestWithParam<BadGeometry> {};
+
+TEST_P(BadCastingGeometry, IsRefusedNamingTheKey) {
+  try {
+    const Scene s = load_scene(paper("cutout_gap100_uhpscc1.json"), GetParam().overrides);
+    make_setup<2>(s);
+    FAIL() << "accepted";
+  } catch (const SceneError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("cutout_gap100_uhpscc1.json"), std::string::npos) << message;
+    EXPECT_NE(message.find("key '" + GetParam().key + "'"), std::string::npos) << message;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, BadCastingGeometry,
+    ::testing::Values(
+        BadGeometry{"cutout_larger_than_mould", {"cutouts.0.radius=0.12"}, "cutouts.0.radius"},
+        BadGeometry{"hopper_outside_domain", {"hoppers.0.outlet_centre=[0.1,0.4]"}, "hoppers.0"},
+        BadGeometry{"outlet_narrower_than_3_r0", {"hoppers.0.outlet_width=0.012"}, "hoppers.0.outlet_width"},
+        BadGeometry{"top_narrower_than_outlet", {"hoppers.0.top_width=0.05"}, "hoppers.0.top_width"},
+        BadGeometry{"mould_outside_domain", {"moulds.0.min=[-0.09,0.0]"}, "moulds.0"},
+        BadGeometry{"self_intersecting_polygon", {"polygons=[{\"vertices\":[[0.02,0.3],[0.05,0.33],[0.05,0.3],[0.02,0.33]]}]"},
+                    "polygons.0.vertices"},
+        BadGeometry{"polygon_with_two_points", {"polygons=[{\"vertices\":[[0.02,0.3],[0.05,0.33]]}]"},
+                    "polygons.0.vertices"},
+        BadGeometry{"fill_above_the_hopper", {"hoppers.0.fill_height=0.3"}, "hoppers.0.fill_height"}),
+    [](const auto& info) { return info.param.name; });
+
+TEST(CastingScene, ThreeDimensionalMouldsAreRefused) {
+  const char* scene = R"({
+    "domain": {"min": [0, 0, 0], "max": [1, 1, 1]}, "resolution": {"r0": 0.05},
+    "material": {"density": 1000, "eta": 0.001}, "time": {"end": 0.1},
+    "fluid": [{"min": [0, 0, 0], "max": [0.5, 0.5, 0.5]}],
+    "moulds": [{"min": [0.1, 0.1, 0.1], "size": [0.2, 0.2, 0.2]}]})";
+  try {
+    parse_scene(scene, "m3.json");
+    FAIL() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'moulds.0'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace fibresph::io

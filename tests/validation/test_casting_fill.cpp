@@ -1,0 +1,78 @@
+// A coarse hopper-to-mould fill (examples/paper/square_gap50_uhpscc1.json at r0 = 10 mm): no mix
+// particle leaks through the mould, the hopper, its outlet lips or the cut-out, mass is conserved
+// exactly, the mould ends up holding the hopper's mix, and a gate holds the mix until it opens.
+#include <gtest/gtest.h>
+
+#include "postproc/casting_metrics.hpp"
+#include "support/scene_runner.hpp"
+
+namespace fibresph {
+namespace {
+
+struct Fill {
+  std::unique_ptr<Simulation<2>> sim;
+  std::unique_ptr<postproc::CastingMetrics> metrics;
+};
+
+Fill coarse_fill(const std::string& scene, std::vector<std::string> overrides) {
+  overrides.push_back("resolution.r0=0.01");
+  const io::Scene s = io::load_scene(testing::example_path(scene), overrides);
+  auto setup = io::make_setup<2>(s);
+  Fill fill;
+  fill.sim = std::make_unique<Simulation<2>>(setup.settings, geometry::seed_particles(setup.seeding));
+  fill.metrics = std::make_unique<postproc::CastingMetrics>(setup.seeding.casting, setup.seeding.r0, setup.seeding.layers,
+                                                            setup.settings.domain.lower, setup.settings.domain.upper);
+  return fill;
+}
+
+class CastingFill : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CastingFill, LosesNoParticleAndFillsTheMould) {
+  auto fill = coarse_fill(GetParam(), {});
+  auto& sim = *fill.sim;
+  const int fluid = sim.particles().fluid_count;
+  const double mass = sim.particles().mass.head(fluid).sum();
+  const auto start = fill.metrics->sample(sim.particles());
+  EXPECT_GE(start.hopper_mass, 0.99 * mass);
+  EXPECT_EQ(start.leaked, 0);
+  postproc::CastingSample s;
+  for (double t = 0.25; t <= 2.0 + 1e-9; t += 0.25) {
+    sim.advance(t);
+    s = fill.metrics->sample(sim.particles());
+    ASSERT_EQ(s.leaked, 0) << "t = " << t;
+    ASSERT_EQ(sim.particles().fluid_count, fluid);
+  }
+  EXPECT_EQ(sim.particles().mass.head(fluid).sum(), mass);  // exactly: particles carry fixed masses
+  const double in_mould = s.mould_fill_fraction * fill.metrics->cavity_area() * sim.particles().density[0];
+  RecordProperty("mould_fill_fraction", testing::scientific(s.mould_fill_fraction));
+  RecordProperty("hopper_mass_left", testing::scientific(s.hopper_mass / mass));
+  RecordProperty("mass_in_mould", testing::scientific(in_mould / mass));
+  // The yield stress keeps a layer of about tau0 / (rho g) = 8.5 mm on the hopper's sides, one
+  // particle row at this resolution: 19 % (square) and 17 % (cut-out) of the mix stays in the
+  // hopper at t = 2 s, and the rest is in the mould.
+  EXPECT_LE(s.hopper_mass, 0.25 * mass) << "the hopper has not emptied";
+  EXPECT_GE(in_mould, 0.7 * mass);
+  EXPECT_GE(in_mould + s.hopper_mass, 0.95 * mass) << "mix stuck between hopper and mould";
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, CastingFill,
+                         ::testing::Values("paper/square_gap50_uhpscc1.json", "paper/cutout_gap100_uhpscc2.json"),
+                         [](const auto& info) { return info.index == 0 ? std::string("square") : std::string("cutout"); });
+
+TEST(CastingGate, HoldsTheMixUntilItOpens) {
+  auto fill = coarse_fill("paper/square_gap50_uhpscc1.json", {"hoppers.0.gate_open_time=0.1"});
+  auto& sim = *fill.sim;
+  const int boundary = sim.particles().boundary_count();
+  const double outlet_y = 0.25;
+  sim.advance(0.099);
+  auto closed = fill.metrics->sample(sim.particles());
+  EXPECT_GT(closed.front_y, outlet_y) << "mix below the closed gate";
+  sim.advance(0.3);
+  EXPECT_LT(sim.particles().boundary_count(), boundary) << "the gate did not open";
+  auto open = fill.metrics->sample(sim.particles());
+  EXPECT_LT(open.front_y, outlet_y - 0.05);
+  EXPECT_EQ(open.leaked, 0);
+}
+
+}  // namespace
+}  // namespace fibresph
