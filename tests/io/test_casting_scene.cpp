@@ -55,10 +55,10 @@ INSTANTIATE_TEST_SUITE_P(
     Table, BadCastingGeometry,
     ::testing::Values(
         BadGeometry{"cutout_larger_than_mould", {"cutouts.0.radius=0.12"}, "cutouts.0.radius"},
-        BadGeometry{"hopper_outside_domain", {"hoppers.0.outlet_centre=[0.1,0.4]"}, "hoppers.0"},
+        BadGeometry{"hopper_outside_domain", {"hoppers.0.outlet_centre=[0.1,0.5]"}, "hoppers.0"},
         BadGeometry{"outlet_narrower_than_3_r0", {"hoppers.0.outlet_width=0.012"}, "hoppers.0.outlet_width"},
         BadGeometry{"top_narrower_than_outlet", {"hoppers.0.top_width=0.05"}, "hoppers.0.top_width"},
-        BadGeometry{"mould_outside_domain", {"moulds.0.min=[-0.09,0.0]"}, "moulds.0"},
+        BadGeometry{"mould_outside_domain", {"moulds.0.min=[0.0,-0.09]"}, "moulds.0"},
         BadGeometry{"self_intersecting_polygon", {"polygons=[{\"vertices\":[[0.02,0.3],[0.05,0.33],[0.05,0.3],[0.02,0.33]]}]"},
                     "polygons.0.vertices"},
         BadGeometry{"polygon_with_two_points", {"polygons=[{\"vertices\":[[0.02,0.3],[0.05,0.33]]}]"},
