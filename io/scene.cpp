@@ -270,6 +270,13 @@ void finish(const std::string& source, json& s, int d) {
     }
   }
   check_casting(source, s, d, r0, support, lo, hi);
+  for (const char* list : {"walls", "moulds", "hoppers", "cutouts", "polygons"})
+    for (std::size_t i = 0; i < s[list].size(); ++i) {
+      const json& w = s[list][i];
+      if (w["condition"] == "navier_slip" && !(w["slip_length"].get<double>() > 0.0))
+        fail(source, std::string(list) + "." + std::to_string(i) + ".slip_length",
+             "value " + show(w["slip_length"]) + " must be > 0 for a navier_slip wall (0 is no-slip)");
+    }
   if (s["fluid"].empty() && s["hoppers"].empty())
     fail(source, "fluid", "needs at least one fluid block (or a hopper that holds the mix)");
   for (std::size_t i = 0; i < s["fluid"].size(); ++i) {
@@ -482,6 +489,7 @@ SceneSetup<D> make_setup(const Scene& scene) {
   g.layers = geometry::layers_for_support(2.0 * c.h(), c.r0);
   for (const auto& w : s["walls"]) {
     c.walls.push_back({w["name"], wall_condition_from_name(w["condition"]), v(w["velocity"])});
+    c.walls.back().slip_length = w["slip_length"];
     geometry::BoxWall<D> box;
     box.name = w["name"];
     box.lower = v(w["min"]);
@@ -498,19 +506,23 @@ SceneSetup<D> make_setup(const Scene& scene) {
     auto p2 = [](const json& x) { return Vec<2>(x[0].get<double>(), x[1].get<double>()); };
     auto& casting = g.casting;
     std::vector<WallCondition> conditions;
+    std::vector<double> slip_lengths;
     for (const auto& m : s["moulds"]) {
       casting.moulds.push_back({m["name"], p2(m["min"]), p2(m["size"])});
       conditions.push_back(wall_condition_from_name(m["condition"]));
+      slip_lengths.push_back(m["slip_length"]);
     }
     for (const auto& h : s["hoppers"]) {
       const Vec<2> c = p2(h["outlet_centre"]);
       casting.hoppers.push_back({h["name"], c[0], c[1], h["outlet_width"], h["top_width"], h["height"], h["fill_height"],
                                  h["gate_open_time"]});
       conditions.push_back(wall_condition_from_name(h["condition"]));
+      slip_lengths.push_back(h["slip_length"]);
     }
     for (const auto& cut : s["cutouts"]) {
       casting.cutouts.push_back({cut["name"], p2(cut["centre"]), cut["radius"]});
       conditions.push_back(wall_condition_from_name(cut["condition"]));
+      slip_lengths.push_back(cut["slip_length"]);
     }
     for (std::size_t i = 0; i < s["polygons"].size(); ++i) {
       const json& p = s["polygons"][i];
@@ -523,11 +535,13 @@ SceneSetup<D> make_setup(const Scene& scene) {
       }
       casting.polygons.push_back(polygon);
       conditions.push_back(wall_condition_from_name(p["condition"]));
+      slip_lengths.push_back(p["slip_length"]);
     }
     const auto walls = geometry::casting_walls(casting);
     for (std::size_t w = 0; w < walls.size(); ++w) {
       WallSettings<D> wall{walls[w].name, w < conditions.size() ? conditions[w] : WallCondition::no_slip, Vec<D>::Zero()};
       wall.removed_at = walls[w].removed_at;
+      if (w < slip_lengths.size()) wall.slip_length = slip_lengths[w];
       c.walls.push_back(wall);
     }
   }

@@ -7,10 +7,16 @@ namespace fibresph {
 WallCondition wall_condition_from_name(const std::string& name) {
   if (name == "no_slip") return WallCondition::no_slip;
   if (name == "free_slip") return WallCondition::free_slip;
+  if (name == "navier_slip") return WallCondition::navier_slip;
   throw std::invalid_argument("unknown wall condition '" + name + "'");
 }
 const char* to_string(WallCondition condition) {
-  return condition == WallCondition::no_slip ? "no_slip" : "free_slip";
+  switch (condition) {
+    case WallCondition::no_slip: return "no_slip";
+    case WallCondition::free_slip: return "free_slip";
+    case WallCondition::navier_slip: return "navier_slip";
+  }
+  return "unknown";
 }
 
 ViscosityScheme viscosity_scheme_from_name(const std::string& name) {

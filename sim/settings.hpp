@@ -12,7 +12,7 @@
 
 namespace fibresph {
 
-enum class WallCondition { no_slip, free_slip };
+enum class WallCondition { no_slip, free_slip, navier_slip };
 WallCondition wall_condition_from_name(const std::string& name);  // throws std::invalid_argument
 const char* to_string(WallCondition condition);
 
@@ -37,6 +37,7 @@ struct WallSettings {
   std::string name;
   WallCondition condition = WallCondition::no_slip;
   Vec<D> velocity = Vec<D>::Zero();  // tangential motion of a rigid wall (a lid, a belt) [m/s]
+  double slip_length = 0.0;          // Navier slip: u_t = b du_t/dn at the wall [m]
   // A gate: its particles are taken out at this time, opening what it closed [s].
   double removed_at = std::numeric_limits<double>::infinity();
 };

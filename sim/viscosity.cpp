@@ -96,16 +96,11 @@ SolveReport ViscousPredictor<D>::implicit_solve(const ParticleSet<D>& particles,
         diagonal.diagonal().array() += c;
         for (int k = 0; k < D; ++k) triplets_[t++] = {D * a + k, D * b + k, -c};
       } else {
-        // Ghost: u_a - u_b = beta P (u_a - u_w), P = I (no-slip) or n n^T (free-slip).
+        // Ghost: u_a - u_b = G (u_a - u_w), G from the wall condition (sim/walls.hpp).
         const auto& wall = walls.wall(b);
-        const double beta = walls.beta(b, neighbours.r(p));
-        Mat<D> projector = Mat<D>::Identity();
-        if (wall.condition == WallCondition::free_slip) {
-          const Vec<D> nb = walls.normal(b);
-          projector = nb * nb.transpose();
-        }
-        diagonal += c * beta * projector;
-        rhs += c * beta * projector * wall.velocity;
+        const Mat<D> ghost = walls.ghost_matrix(b, neighbours.r(p));
+        diagonal += c * ghost;
+        rhs += c * ghost * wall.velocity;
       }
     }
     for (int i = 0; i < D; ++i)

@@ -36,16 +36,30 @@ class WallModel {
     return 1.0 + d_b / std::max(d_a, min_distance_);
   }
 
+  // The ghost velocity of boundary particle b seen from fluid particle a, as the matrix G with
+  // u_a - u_b = G (u_a - u_w) (Morris et al. 1997: the velocity extrapolated linearly through
+  // the wall). Normal part: beta n n^T, so that u.n = u_w.n at the wall surface. Tangential part:
+  //  - no-slip: beta, the tangential velocity vanishes at the surface;
+  //  - free-slip: 0;
+  //  - Navier slip (slip length s): the tangential profile extrapolates to zero a distance s
+  //    behind the surface, u_t(wall) = s du_t/dn, giving (d_a + d_b) / (d_a + s).
+  Mat<D> ghost_matrix(int b, const Vec<D>& r_ab) const {
+    const auto& w = wall(b);
+    const double factor = beta(b, r_ab);
+    if (w.condition == WallCondition::no_slip) return factor * Mat<D>::Identity();
+    const Vec<D> n = normal(b);
+    const Mat<D> normal_part = n * n.transpose();
+    if (w.condition == WallCondition::free_slip) return factor * normal_part;
+    const int k = b - particles_.fluid_count;
+    const double d_b = particles_.wall_depth[k];
+    const double d_a = std::max(particles_.wall_normal.col(k).dot(r_ab) - d_b, min_distance_);
+    const double tangential = (d_a + d_b) / (d_a + w.slip_length);
+    return factor * normal_part + tangential * (Mat<D>::Identity() - normal_part);
+  }
+
   // u_a - u_b for the ghost velocity of boundary particle b seen from fluid particle a.
   Vec<D> viscous_difference(int b, const Vec<D>& r_ab, const Vec<D>& u_a) const {
-    const auto& w = wall(b);
-    const Vec<D> relative = u_a - w.velocity;
-    const double factor = beta(b, r_ab);
-    if (w.condition == WallCondition::free_slip) {
-      const Vec<D> n = normal(b);
-      return factor * relative.dot(n) * n;
-    }
-    return factor * relative;
+    return ghost_matrix(b, r_ab) * (u_a - wall(b).velocity);
   }
 
   // p_b - p_a for the ghost pressure of boundary particle b seen from fluid particle a.

@@ -65,6 +65,26 @@ TEST(Poiseuille, NewtonianSteadyProfile) {
   EXPECT_LE(p.l2, 0.005);
 }
 
+// Navier slip, u_t = b du_t/dn at both walls: u(y) = f / (2 eta) (H^2 - y^2 + 2 b H).
+TEST(Poiseuille, NavierSlipWallsMatchTheClosedForm) {
+  constexpr double slip = 0.005, f = 16000.0;
+  auto overrides = channel(40, 0.25, 0.0);
+  overrides.push_back("walls.0.condition=navier_slip");
+  overrides.push_back("walls.0.slip_length=" + std::to_string(slip));
+  auto sim = testing::make_simulation<2>("poiseuille_bingham_2d.json", overrides);
+  sim->advance(1.5);
+  const auto& q = sim->particles();
+  double num = 0.0, den = 0.0;
+  for (int a = 0; a < q.fluid_count; ++a) {
+    const double y = q.position(1, a);
+    const double u = f / (2 * eta) * (H * H - y * y + 2 * slip * H);
+    num += std::pow(q.velocity(0, a) - u, 2);
+    den += u * u;
+  }
+  RecordProperty("l2_error", testing::scientific(std::sqrt(num / den)));
+  EXPECT_LE(std::sqrt(num / den), 0.01);
+}
+
 TEST(Poiseuille, NewtonianStartUpFollowsTheSeries) {
   auto sim = testing::make_simulation<2>("poiseuille_bingham_2d.json", channel(40, 0.25, 0.0));
   const double f = 16000.0, u_max = f * H * H / (2 * eta);
