@@ -490,6 +490,7 @@ SceneSetup<D> make_setup(const Scene& scene) {
   for (const auto& w : s["walls"]) {
     c.walls.push_back({w["name"], wall_condition_from_name(w["condition"]), v(w["velocity"])});
     c.walls.back().slip_length = w["slip_length"];
+    c.walls.back().friction_stress = w["friction_stress"];
     geometry::BoxWall<D> box;
     box.name = w["name"];
     box.lower = v(w["min"]);
@@ -506,11 +507,12 @@ SceneSetup<D> make_setup(const Scene& scene) {
     auto p2 = [](const json& x) { return Vec<2>(x[0].get<double>(), x[1].get<double>()); };
     auto& casting = g.casting;
     std::vector<WallCondition> conditions;
-    std::vector<double> slip_lengths;
+    std::vector<double> slip_lengths, friction_stresses;
     for (const auto& m : s["moulds"]) {
       casting.moulds.push_back({m["name"], p2(m["min"]), p2(m["size"])});
       conditions.push_back(wall_condition_from_name(m["condition"]));
       slip_lengths.push_back(m["slip_length"]);
+      friction_stresses.push_back(m["friction_stress"]);
     }
     for (const auto& h : s["hoppers"]) {
       const Vec<2> c = p2(h["outlet_centre"]);
@@ -518,11 +520,13 @@ SceneSetup<D> make_setup(const Scene& scene) {
                                  h["gate_open_time"]});
       conditions.push_back(wall_condition_from_name(h["condition"]));
       slip_lengths.push_back(h["slip_length"]);
+      friction_stresses.push_back(h["friction_stress"]);
     }
     for (const auto& cut : s["cutouts"]) {
       casting.cutouts.push_back({cut["name"], p2(cut["centre"]), cut["radius"]});
       conditions.push_back(wall_condition_from_name(cut["condition"]));
       slip_lengths.push_back(cut["slip_length"]);
+      friction_stresses.push_back(cut["friction_stress"]);
     }
     for (std::size_t i = 0; i < s["polygons"].size(); ++i) {
       const json& p = s["polygons"][i];
@@ -536,12 +540,14 @@ SceneSetup<D> make_setup(const Scene& scene) {
       casting.polygons.push_back(polygon);
       conditions.push_back(wall_condition_from_name(p["condition"]));
       slip_lengths.push_back(p["slip_length"]);
+      friction_stresses.push_back(p["friction_stress"]);
     }
     const auto walls = geometry::casting_walls(casting);
     for (std::size_t w = 0; w < walls.size(); ++w) {
       WallSettings<D> wall{walls[w].name, w < conditions.size() ? conditions[w] : WallCondition::no_slip, Vec<D>::Zero()};
       wall.removed_at = walls[w].removed_at;
       if (w < slip_lengths.size()) wall.slip_length = slip_lengths[w];
+      if (w < friction_stresses.size()) wall.friction_stress = friction_stresses[w];
       c.walls.push_back(wall);
     }
   }

@@ -38,7 +38,7 @@ void velocity_gradient(const NeighbourList<D>& neighbours, const KernelCorrectio
     for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
       const int b = neighbours.neighbour(p);
       const Vec<D> du = b < fluid_count ? Vec<D>(velocity.col(b) - ua)
-                                        : Vec<D>(-walls.viscous_difference(b, neighbours.r(p), ua));
+                                        : Vec<D>(-walls.viscous_difference(b, neighbours.r(p), a, ua));
       g.noalias() += volume[b] * du * neighbours.grad_w(p).transpose();
     }
     gradient[a] = g * correction.matrix[a].transpose();

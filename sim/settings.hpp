@@ -12,7 +12,7 @@
 
 namespace fibresph {
 
-enum class WallCondition { no_slip, free_slip, navier_slip };
+enum class WallCondition { no_slip, free_slip, navier_slip, friction };
 WallCondition wall_condition_from_name(const std::string& name);  // throws std::invalid_argument
 const char* to_string(WallCondition condition);
 
@@ -38,6 +38,7 @@ struct WallSettings {
   WallCondition condition = WallCondition::no_slip;
   Vec<D> velocity = Vec<D>::Zero();  // tangential motion of a rigid wall (a lid, a belt) [m/s]
   double slip_length = 0.0;          // Navier slip: u_t = b du_t/dn at the wall [m]
+  double friction_stress = 0.0;      // friction (Tresca): the wall slips once its shear stress exceeds this [Pa]
   // A gate: its particles are taken out at this time, opening what it closed [s].
   double removed_at = std::numeric_limits<double>::infinity();
 };

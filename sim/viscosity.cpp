@@ -59,7 +59,7 @@ void ViscousPredictor<D>::explicit_step(const ParticleSet<D>& particles,
     for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
       const int b = neighbours.neighbour(p);
       const Vec<D> du = b < n ? Vec<D>(ua - particles.velocity.col(b))
-                              : walls.viscous_difference(b, neighbours.r(p), ua);
+                              : walls.viscous_difference(b, neighbours.r(p), a, ua);
       acceleration -= pair_coefficient(particles, neighbours, a, p, b) * du;
     }
     u_star.col(a) = ua + dt * acceleration;
@@ -98,7 +98,7 @@ SolveReport ViscousPredictor<D>::implicit_solve(const ParticleSet<D>& particles,
       } else {
         // Ghost: u_a - u_b = G (u_a - u_w), G from the wall condition (sim/walls.hpp).
         const auto& wall = walls.wall(b);
-        const Mat<D> ghost = walls.ghost_matrix(b, neighbours.r(p));
+        const Mat<D> ghost = walls.ghost_matrix(b, neighbours.r(p), a, particles.velocity.col(a));
         diagonal += c * ghost;
         rhs += c * ghost * wall.velocity;
       }

@@ -42,8 +42,11 @@ class WallModel {
   //  - no-slip: beta, the tangential velocity vanishes at the surface;
   //  - free-slip: 0;
   //  - Navier slip (slip length s): the tangential profile extrapolates to zero a distance s
-  //    behind the surface, u_t(wall) = s du_t/dn, giving (d_a + d_b) / (d_a + s).
-  Mat<D> ghost_matrix(int b, const Vec<D>& r_ab) const {
+  //    behind the surface, u_t(wall) = s du_t/dn, giving (d_a + d_b) / (d_a + s);
+  //  - friction (Tresca, threshold tau_c): no-slip while the wall shear stress mu_a |u_t| / d_a
+  //    stays below tau_c; above it, the slip length that caps the stress at tau_c,
+  //    s = mu_a |u_t| / tau_c - d_a. u_a is the velocity the condition is lagged from.
+  Mat<D> ghost_matrix(int b, const Vec<D>& r_ab, int a, const Vec<D>& u_a) const {
     const auto& w = wall(b);
     const double factor = beta(b, r_ab);
     if (w.condition == WallCondition::no_slip) return factor * Mat<D>::Identity();
@@ -53,13 +56,20 @@ class WallModel {
     const int k = b - particles_.fluid_count;
     const double d_b = particles_.wall_depth[k];
     const double d_a = std::max(particles_.wall_normal.col(k).dot(r_ab) - d_b, min_distance_);
-    const double tangential = (d_a + d_b) / (d_a + w.slip_length);
+    double slip = w.slip_length;
+    if (w.condition == WallCondition::friction) {
+      const double u_t = ((Mat<D>::Identity() - normal_part) * (u_a - w.velocity)).norm();
+      const double stress = particles_.effective_viscosity[a] * u_t / d_a;
+      if (stress <= w.friction_stress) return factor * Mat<D>::Identity();
+      slip = particles_.effective_viscosity[a] * u_t / w.friction_stress - d_a;
+    }
+    const double tangential = (d_a + d_b) / (d_a + slip);
     return factor * normal_part + tangential * (Mat<D>::Identity() - normal_part);
   }
 
   // u_a - u_b for the ghost velocity of boundary particle b seen from fluid particle a.
-  Vec<D> viscous_difference(int b, const Vec<D>& r_ab, const Vec<D>& u_a) const {
-    return ghost_matrix(b, r_ab) * (u_a - wall(b).velocity);
+  Vec<D> viscous_difference(int b, const Vec<D>& r_ab, int a, const Vec<D>& u_a) const {
+    return ghost_matrix(b, r_ab, a, u_a) * (u_a - wall(b).velocity);
   }
 
   // p_b - p_a for the ghost pressure of boundary particle b seen from fluid particle a.

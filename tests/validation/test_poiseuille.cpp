@@ -85,6 +85,45 @@ TEST(Poiseuille, NavierSlipWallsMatchTheClosedForm) {
   EXPECT_LE(std::sqrt(num / den), 0.01);
 }
 
+// Friction (Tresca) walls: the steady wall shear stress of the channel is f H. Above that
+// threshold the walls hold (the no-slip profile); below it they slip with the stress held at the
+// threshold, and the channel accelerates as a whole at (f - tau_c / H) / rho.
+std::vector<std::string> friction_channel(double threshold) {
+  auto overrides = channel(40, 0.25, 0.0);
+  overrides.push_back("walls.0.condition=friction");
+  overrides.push_back("walls.0.friction_stress=" + std::to_string(threshold));
+  return overrides;
+}
+
+double mean_velocity(const ParticleSet<2>& q) {
+  double sum = 0.0;
+  for (int a = 0; a < q.fluid_count; ++a) sum += q.velocity(0, a);
+  return sum / q.fluid_count;
+}
+
+TEST(Poiseuille, FrictionWallHoldsBelowItsThreshold) {
+  constexpr double f = 16000.0;
+  auto sim = testing::make_simulation<2>("poiseuille_bingham_2d.json", friction_channel(1.5 * f * H));
+  sim->advance(1.0);
+  const postproc::BinghamPoiseuille ref(f, H, eta, 0.0, m);
+  const auto p = compare(sim->particles(), ref);
+  RecordProperty("l2_error", testing::scientific(p.l2));
+  EXPECT_LE(p.l2, 0.005);
+}
+
+TEST(Poiseuille, FrictionWallSlidesAboveItsThreshold) {
+  constexpr double f = 16000.0, threshold = 0.5 * f * H;
+  auto sim = testing::make_simulation<2>("poiseuille_bingham_2d.json", friction_channel(threshold));
+  sim->advance(0.4);  // past the viscous start-up (rho H^2 / eta = 0.12 s)
+  const double u1 = mean_velocity(sim->particles()), t1 = sim->time();
+  sim->advance(0.6);
+  const double rate = (mean_velocity(sim->particles()) - u1) / (sim->time() - t1);
+  // The wall stress the sliding channel feels, from its acceleration: H (f - rho du/dt).
+  const double wall_stress = H * (f - rho * rate);
+  RecordProperty("wall_stress_error", testing::scientific(wall_stress / threshold - 1.0));
+  EXPECT_NEAR(wall_stress / threshold, 1.0, 0.03);  // measured +2.3 % at 40 across
+}
+
 TEST(Poiseuille, NewtonianStartUpFollowsTheSeries) {
   auto sim = testing::make_simulation<2>("poiseuille_bingham_2d.json", channel(40, 0.25, 0.0));
   const double f = 16000.0, u_max = f * H * H / (2 * eta);
