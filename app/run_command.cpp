@@ -101,7 +101,7 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
       extra = [casting](const ParticleSet<2>& particles) {
         const auto s = casting->sample(particles);
         return std::vector<double>{s.mould_fill_fraction, s.mould_fill_level, s.hopper_mass, s.front_y,
-                                   static_cast<double>(s.leaked)};
+                                   s.wall_penetration, static_cast<double>(s.leaked)};
       };
     }
   }

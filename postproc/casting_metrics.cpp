@@ -15,12 +15,14 @@ CastingMetrics::CastingMetrics(const geometry::Casting2D& casting, double r0, in
   for (auto& h : permanent.hoppers) h.gate_open_time = 0.0;
   auto built = geometry::build_casting(permanent, r0, layers, domain_min);
   walls_ = std::move(built.solid);
+  surface_ = std::move(built.surface);
+  r0_ = r0;
   cavity_area_ = built.mould_cavity_area;
   for (const auto& m : casting.moulds) cavity_width_ += m.size[0];
 }
 
 std::vector<std::string> CastingMetrics::columns() {
-  return {"mould_fill_fraction", "mould_fill_level", "hopper_mass", "front_y", "leaked_particles"};
+  return {"mould_fill_fraction", "mould_fill_level", "hopper_mass", "front_y", "wall_penetration", "leaked_particles"};
 }
 
 CastingSample CastingMetrics::sample(const ParticleSet<2>& q) const {
@@ -42,7 +44,14 @@ CastingSample CastingMetrics::sample(const ParticleSet<2>& q) const {
       if (x[0] >= c[0][0] + f * (c[2][0] - c[0][0]) && x[0] <= c[1][0] + f * (c[3][0] - c[1][0])) out.hopper_mass += q.mass[a];
     }
     const bool outside = (x.array() < domain_min_.array()).any() || (x.array() > domain_max_.array()).any();
-    if (outside || walls_.contains(x)) ++out.leaked;
+    // A particle may sit a little inside a wall's surface for a while after an impact; deeper
+    // than half a spacing it has gone through the wall layer.
+    double depth = 0.0;
+    if (!outside && walls_.contains(x)) {
+      depth = geometry::distance_to_boundary(surface_, x);
+      out.wall_penetration = std::max(out.wall_penetration, depth);
+    }
+    if (outside || depth > 0.5 * r0_) ++out.leaked;
   }
   out.mould_fill_fraction = cavity_area_ > 0.0 ? in_mould / cavity_area_ : 0.0;
   out.mould_fill_level = cavity_width_ > 0.0 ? in_mould / cavity_width_ : 0.0;

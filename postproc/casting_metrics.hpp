@@ -15,7 +15,8 @@ struct CastingSample {
   double mould_fill_level = 0.0;     // that area over the cavity width: an equivalent level [m]
   double hopper_mass = 0.0;          // mix mass inside the hoppers [kg/m in 2D]
   double front_y = 0.0;              // height of the lowest mix particle [m]
-  int leaked = 0;                    // mix particles inside a wall or outside the domain
+  double wall_penetration = 0.0;     // deepest a mix particle is inside a wall's surface [m]
+  int leaked = 0;                    // mix particles deeper than r0 / 2 inside a wall, or outside the domain
 };
 
 class CastingMetrics {
@@ -31,6 +32,8 @@ class CastingMetrics {
   bool active_ = false;
   geometry::Casting2D casting_;
   geometry::Solid2D walls_;
+  std::vector<geometry::BoundaryLoop> surface_;
+  double r0_ = 0.0;
   double cavity_area_ = 0.0, cavity_width_ = 0.0;
   Vec<2> domain_min_, domain_max_;
 };

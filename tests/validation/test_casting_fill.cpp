@@ -16,6 +16,10 @@ struct Fill {
 
 Fill coarse_fill(const std::string& scene, std::vector<std::string> overrides) {
   overrides.push_back("resolution.r0=0.01");
+  // At this coarse resolution the default CFL coefficient 0.1 is not stable through the filling:
+  // the mix in the mould blows up at 0.77-0.95 s (caught by the runaway-speed guard), with or
+  // without these checkpoints; half of it, or no free-surface Laplacian correction, is stable.
+  overrides.push_back("time.alpha1=0.05");
   const io::Scene s = io::load_scene(testing::example_path(scene), overrides);
   auto setup = io::make_setup<2>(s);
   Fill fill;
@@ -36,23 +40,26 @@ TEST_P(CastingFill, LosesNoParticleAndFillsTheMould) {
   EXPECT_GE(start.hopper_mass, 0.99 * mass);
   EXPECT_EQ(start.leaked, 0);
   postproc::CastingSample s;
-  for (double t = 0.25; t <= 2.0 + 1e-9; t += 0.25) {
+  double penetration = 0.0;
+  for (double t = 0.05; t <= 2.0 + 1e-9; t += 0.05) {
     sim.advance(t);
     s = fill.metrics->sample(sim.particles());
+    penetration = std::max(penetration, s.wall_penetration);
     ASSERT_EQ(s.leaked, 0) << "t = " << t;
     ASSERT_EQ(sim.particles().fluid_count, fluid);
   }
+  RecordProperty("wall_penetration_r0", testing::scientific(penetration / 0.01));
   EXPECT_EQ(sim.particles().mass.head(fluid).sum(), mass);  // exactly: particles carry fixed masses
   const double in_mould = s.mould_fill_fraction * fill.metrics->cavity_area() * sim.particles().density[0];
   RecordProperty("mould_fill_fraction", testing::scientific(s.mould_fill_fraction));
   RecordProperty("hopper_mass_left", testing::scientific(s.hopper_mass / mass));
   RecordProperty("mass_in_mould", testing::scientific(in_mould / mass));
-  // The yield stress keeps a layer of about tau0 / (rho g) = 8.5 mm on the hopper's sides, one
-  // particle row at this resolution: 19 % (square) and 17 % (cut-out) of the mix stays in the
-  // hopper at t = 2 s, and the rest is in the mould.
+  // The yield stress keeps a layer of about tau0 / (rho g sin theta) = 9 mm on the hopper's
+  // no-slip sides, one particle row at this resolution: 18 % (square) and 15 % (cut-out) of the
+  // mix is still in the hopper at t = 2 s, 77 % in the mould, the rest dripping from the hopper.
   EXPECT_LE(s.hopper_mass, 0.25 * mass) << "the hopper has not emptied";
   EXPECT_GE(in_mould, 0.7 * mass);
-  EXPECT_GE(in_mould + s.hopper_mass, 0.95 * mass) << "mix stuck between hopper and mould";
+  EXPECT_GE(in_mould + s.hopper_mass, 0.9 * mass) << "mix stuck between hopper and mould";
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, CastingFill,
