@@ -93,12 +93,14 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
                    std::to_string(omp_get_max_threads()) + " thread(s)");
   std::vector<std::string> extra_names;
   typename RunFolderWriter<D>::ExtraColumns extra;
-  if constexpr (D == 2) {
-    auto casting = std::make_shared<postproc::CastingMetrics>(setup.seeding.casting, setup.seeding.r0, setup.seeding.layers,
-                                                              setup.settings.domain.lower, setup.settings.domain.upper);
+  {
+    const auto& domain = setup.settings.domain;
+    auto casting = std::make_shared<postproc::CastingMetrics>(
+        setup.seeding.casting, setup.seeding.r0, setup.seeding.layers, Vec<2>(domain.lower[0], domain.lower[D - 1]),
+        Vec<2>(domain.upper[0], domain.upper[D - 1]), D == 3 ? domain.upper[1] - domain.lower[1] : 1.0);
     if (casting->active()) {
       extra_names = postproc::CastingMetrics::columns();
-      extra = [casting](const ParticleSet<2>& particles) {
+      extra = [casting](const ParticleSet<D>& particles) {
         const auto s = casting->sample(particles);
         return std::vector<double>{s.mould_fill_fraction, s.mould_fill_level, s.hopper_mass, s.front_y,
                                    s.wall_penetration, static_cast<double>(s.leaked)};

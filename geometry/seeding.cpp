@@ -128,21 +128,41 @@ ParticleSet<D> seed_particles(const SeedingInput<D>& input) {
     }
   }
 
-  if constexpr (D == 2) {
-    if (!input.casting.empty()) {
-      const auto casting = build_casting(input.casting, r0, input.layers, input.lattice_origin);
-      for (const auto& x : fluid)
-        if (casting.solid.contains(x) || distance_to_boundary(casting.surface, x) < 0.5 * r0 * (1.0 - 1e-9))
-          throw std::invalid_argument("a fluid block reaches into a wall of the casting geometry (mould, hopper, cut-out or polygon)");
-      for (const auto& x : casting.fluid) {
-        fluid.push_back(x);
+  if (!input.casting.empty()) {
+    // 2D: the casting itself. 3D: its x-z cross-section, one copy per lattice row along y.
+    const Vec<2> origin(input.lattice_origin[0], input.lattice_origin[D - 1]);
+    const auto casting = build_casting(input.casting, r0, input.layers, origin);
+    auto section = [](const Vec<D>& x) { return Vec<2>(x[0], x[D - 1]); };
+    for (const auto& x : fluid)
+      if (casting.solid.contains(section(x)) || distance_to_boundary(casting.surface, section(x)) < 0.5 * r0 * (1.0 - 1e-9))
+        throw std::invalid_argument("a fluid block reaches into a wall of the casting geometry (mould, hopper, cut-out or polygon)");
+    const int rows = D == 2 ? 1 : static_cast<int>(std::lround(input.extrusion_length / r0));
+    auto place = [&](const Vec<2>& p, int row) {
+      Vec<D> x;
+      x[0] = p[0];
+      x[D - 1] = p[1];
+      if constexpr (D == 3) x[1] = input.lattice_origin[1] + (row + 0.5) * r0;
+      return x;
+    };
+    for (int row = 0; row < rows; ++row)
+      for (const auto& p : casting.fluid) {
+        fluid.push_back(place(p, row));
         fluid_velocity.push_back(Vec<D>::Zero());
       }
-      const int first = static_cast<int>(input.walls.size());
-      for (std::size_t k = 0; k < casting.boundary.size(); ++k) {
-        const auto& seed = casting.boundary[k];
-        boundary.push_back({seed.position, seed.normal, seed.depth, first + casting.boundary_wall[k]});
-      }
+    const int first = static_cast<int>(input.walls.size());
+    // Wall by wall, then row by row, so that a gate's particles stay last.
+    for (std::size_t k = 0; k < casting.boundary.size();) {
+      std::size_t end = k;
+      while (end < casting.boundary.size() && casting.boundary_wall[end] == casting.boundary_wall[k]) ++end;
+      for (int row = 0; row < rows; ++row)
+        for (std::size_t q = k; q < end; ++q) {
+          const auto& seed = casting.boundary[q];
+          Vec<D> normal = Vec<D>::Zero();
+          normal[0] = seed.normal[0];
+          normal[D - 1] = seed.normal[1];
+          boundary.push_back({place(seed.position, row), normal, seed.depth, first + casting.boundary_wall[q]});
+        }
+      k = end;
     }
   }
 

@@ -16,7 +16,10 @@ struct SeedingInput {
   int layers = 3;  // boundary layers behind each wall face
   std::vector<BoxWall<D>> walls;
   std::vector<FluidBlock<D>> fluid;
-  Casting2D casting;     // 2D only: moulds, hoppers, cut-outs, polygons (walls after the boxes)
+  // Moulds, hoppers, cut-outs, polygons (their walls come after the boxes). In 3D: the x-z
+  // cross-section, extruded along y over extrusion_length from lattice_origin.
+  Casting2D casting;
+  double extrusion_length = 0.0;
   Vec<D> lattice_origin = Vec<D>::Zero();  // fluid lattice points are origin + (i + 1/2) r0
 };
 

@@ -174,6 +174,26 @@ void resolve_object(const std::string& source, const json& in, json& out, const 
 std::vector<double> vec(const json& v) { return v.get<std::vector<double>>(); }
 
 // The 2D casting shapes: names, dimension, and the checks of section "bad geometry" of issue 3.
+// In 3D a casting is its cross-section in the x-z plane (z up) extruded along y, over a domain
+// periodic in y: a slice of a long beam, the cut-out a cylinder along the beam. This is that
+// cross-section as a 2D scene's shapes.
+json cross_section(const json& s) {
+  auto xz = [](const json& v) { return json::array({v[0], v[2]}); };
+  json p = s;
+  p["domain"]["min"] = xz(s["domain"]["min"]);
+  p["domain"]["max"] = xz(s["domain"]["max"]);
+  for (auto& m : p["moulds"]) {
+    m["min"] = xz(m["min"]);
+    m["size"] = xz(m["size"]);
+  }
+  for (auto& h : p["hoppers"]) h["outlet_centre"] = xz(h["outlet_centre"]);
+  for (auto& c : p["cutouts"]) c["centre"] = xz(c["centre"]);
+  return p;
+}
+
+void check_shapes(const std::string& source, const json& s, double r0, double support, const std::vector<double>& lo,
+                  const std::vector<double>& hi);
+
 void check_casting(const std::string& source, json& s, int d, double r0, double support, const std::vector<double>& lo,
                    const std::vector<double>& hi) {
   const char* lists[] = {"moulds", "hoppers", "cutouts", "polygons"};
@@ -181,11 +201,27 @@ void check_casting(const std::string& source, json& s, int d, double r0, double 
   for (int l = 0; l < 4; ++l)
     for (std::size_t i = 0; i < s[lists[l]].size(); ++i) {
       json& item = s[lists[l]][i];
-      if (d != 2)
-        fail(source, std::string(lists[l]) + "." + std::to_string(i),
-             "moulds, hoppers, cut-outs and polygons are 2D shapes so far; this scene is 3D");
       if (item["name"].get<std::string>().empty()) item["name"] = singular[l] + std::to_string(i);
     }
+  const bool any = !s["moulds"].empty() || !s["hoppers"].empty() || !s["cutouts"].empty() || !s["polygons"].empty();
+  if (d == 2 || !any) return check_shapes(source, s, r0, support, lo, hi);
+  if (!s["polygons"].empty())
+    fail(source, "polygons.0", "polygons are 2D walls; a 3D wall of your own shape needs a mesh, which is not supported yet");
+  const std::string what = "in 3D a casting is its x-z cross-section extruded along y, so the domain must be periodic in y";
+  if (!s["domain"]["periodic"][1].get<bool>()) fail(source, "domain.periodic", what);
+  for (std::size_t i = 0; i < s["moulds"].size(); ++i) {
+    const auto a = vec(s["moulds"][i]["min"]), size = vec(s["moulds"][i]["size"]);
+    if (std::abs(a[1] - lo[1]) > 1e-9 || std::abs(size[1] - (hi[1] - lo[1])) > 1e-9)
+      fail(source, "moulds." + std::to_string(i) + ".size",
+           "the mould must span the periodic length: min[1] = domain.min[1] and size[1] = " + show(hi[1] - lo[1]) + " m (" +
+               what + ")");
+  }
+  const json p = cross_section(s);
+  check_shapes(source, p, r0, support, {lo[0], lo[2]}, {hi[0], hi[2]});
+}
+
+void check_shapes(const std::string& source, const json& s, double r0, double support, const std::vector<double>& lo,
+                  const std::vector<double>& hi) {
   const double t = geometry::casting_wall_thickness(r0, geometry::layers_for_support(support, r0));
   auto inside_domain = [&](double x0, double y0, double x1, double y1) {
     return x0 >= lo[0] - 1e-12 && y0 >= lo[1] - 1e-12 && x1 <= hi[0] + 1e-12 && y1 <= hi[1] + 1e-12;
@@ -503,18 +539,20 @@ SceneSetup<D> make_setup(const Scene& scene) {
   }
   for (const auto& f : s["fluid"]) g.fluid.push_back({v(f["min"]), v(f["max"]), v(f["velocity"])});
   g.lattice_origin = v(s["domain"]["min"]);
-  if constexpr (D == 2) {
+  if constexpr (D == 3) g.extrusion_length = s["domain"]["max"][1].get<double>() - s["domain"]["min"][1].get<double>();
+  {
+    const json shapes = D == 3 ? cross_section(s) : s;
     auto p2 = [](const json& x) { return Vec<2>(x[0].get<double>(), x[1].get<double>()); };
     auto& casting = g.casting;
     std::vector<WallCondition> conditions;
     std::vector<double> slip_lengths, friction_stresses;
-    for (const auto& m : s["moulds"]) {
+    for (const auto& m : shapes["moulds"]) {
       casting.moulds.push_back({m["name"], p2(m["min"]), p2(m["size"])});
       conditions.push_back(wall_condition_from_name(m["condition"]));
       slip_lengths.push_back(m["slip_length"]);
       friction_stresses.push_back(m["friction_stress"]);
     }
-    for (const auto& h : s["hoppers"]) {
+    for (const auto& h : shapes["hoppers"]) {
       const Vec<2> c = p2(h["outlet_centre"]);
       casting.hoppers.push_back({h["name"], c[0], c[1], h["outlet_width"], h["top_width"], h["height"], h["fill_height"],
                                  h["gate_open_time"]});
@@ -522,14 +560,14 @@ SceneSetup<D> make_setup(const Scene& scene) {
       slip_lengths.push_back(h["slip_length"]);
       friction_stresses.push_back(h["friction_stress"]);
     }
-    for (const auto& cut : s["cutouts"]) {
+    for (const auto& cut : shapes["cutouts"]) {
       casting.cutouts.push_back({cut["name"], p2(cut["centre"]), cut["radius"]});
       conditions.push_back(wall_condition_from_name(cut["condition"]));
       slip_lengths.push_back(cut["slip_length"]);
       friction_stresses.push_back(cut["friction_stress"]);
     }
-    for (std::size_t i = 0; i < s["polygons"].size(); ++i) {
-      const json& p = s["polygons"][i];
+    for (std::size_t i = 0; i < shapes["polygons"].size(); ++i) {
+      const json& p = shapes["polygons"][i];
       geometry::PolygonWall2D polygon{p["name"], {}};
       for (const auto& x : p["vertices"]) polygon.vertices.push_back(p2(x));
       try {

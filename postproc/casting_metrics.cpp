@@ -6,9 +6,9 @@
 namespace fibresph::postproc {
 
 CastingMetrics::CastingMetrics(const geometry::Casting2D& casting, double r0, int layers, const Vec<2>& domain_min,
-                               const Vec<2>& domain_max)
+                               const Vec<2>& domain_max, double length)
     : active_(!casting.moulds.empty() || !casting.hoppers.empty()), casting_(casting), domain_min_(domain_min),
-      domain_max_(domain_max) {
+      domain_max_(domain_max), length_(length) {
   if (!active_) return;
   // Gates are left out: once open, the mix passes where they stood.
   geometry::Casting2D permanent = casting;
@@ -25,14 +25,15 @@ std::vector<std::string> CastingMetrics::columns() {
   return {"mould_fill_fraction", "mould_fill_level", "hopper_mass", "front_y", "wall_penetration", "leaked_particles"};
 }
 
-CastingSample CastingMetrics::sample(const ParticleSet<2>& q) const {
+template <int D>
+CastingSample CastingMetrics::sample(const ParticleSet<D>& q) const {
   CastingSample out;
   if (!active_) return out;
   double in_mould = 0.0;
   out.front_y = std::numeric_limits<double>::infinity();
   for (int a = 0; a < q.fluid_count; ++a) {
-    const Vec<2> x = q.position.col(a);
-    const double volume = q.mass[a] / q.density[a];
+    const Vec<2> x(q.position(0, a), q.position(D - 1, a));  // the cross-section (z up in 3D)
+    const double volume = q.mass[a] / q.density[a] / length_;
     out.front_y = std::min(out.front_y, x[1]);
     for (const auto& m : casting_.moulds)
       if (x[0] >= m.lower[0] && x[0] <= m.lower[0] + m.size[0] && x[1] >= m.lower[1] && x[1] <= m.lower[1] + m.size[1])
@@ -57,5 +58,8 @@ CastingSample CastingMetrics::sample(const ParticleSet<2>& q) const {
   out.mould_fill_level = cavity_width_ > 0.0 ? in_mould / cavity_width_ : 0.0;
   return out;
 }
+
+template CastingSample CastingMetrics::sample<2>(const ParticleSet<2>&) const;
+template CastingSample CastingMetrics::sample<3>(const ParticleSet<3>&) const;
 
 }  // namespace fibresph::postproc

@@ -21,11 +21,13 @@ struct CastingSample {
 
 class CastingMetrics {
  public:
+  // In 3D the casting is the x-z cross-section of a slice `length` long in y (io/scene).
   CastingMetrics(const geometry::Casting2D& casting, double r0, int layers, const Vec<2>& domain_min,
-                 const Vec<2>& domain_max);
+                 const Vec<2>& domain_max, double length = 1.0);
   bool active() const { return active_; }
   static std::vector<std::string> columns();
-  CastingSample sample(const ParticleSet<2>& particles) const;
+  template <int D>
+  CastingSample sample(const ParticleSet<D>& particles) const;
   double cavity_area() const { return cavity_area_; }
 
  private:
@@ -33,7 +35,7 @@ class CastingMetrics {
   geometry::Casting2D casting_;
   geometry::Solid2D walls_;
   std::vector<geometry::BoundaryLoop> surface_;
-  double r0_ = 0.0;
+  double r0_ = 0.0, length_ = 1.0;
   double cavity_area_ = 0.0, cavity_width_ = 0.0;
   Vec<2> domain_min_, domain_max_;
 };

@@ -66,17 +66,28 @@ INSTANTIATE_TEST_SUITE_P(
         BadGeometry{"fill_above_the_hopper", {"hoppers.0.fill_height=0.3"}, "hoppers.0.fill_height"}),
     [](const auto& info) { return info.param.name; });
 
-TEST(CastingScene, ThreeDimensionalMouldsAreRefused) {
-  const char* scene = R"({
-    "domain": {"min": [0, 0, 0], "max": [1, 1, 1]}, "resolution": {"r0": 0.05},
-    "material": {"density": 1000, "eta": 0.001}, "time": {"end": 0.1},
-    "fluid": [{"min": [0, 0, 0], "max": [0.5, 0.5, 0.5]}],
-    "moulds": [{"min": [0.1, 0.1, 0.1], "size": [0.2, 0.2, 0.2]}]})";
-  try {
-    parse_scene(scene, "m3.json");
-    FAIL() << "accepted";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("key 'moulds.0'"), std::string::npos) << e.what();
+TEST(CastingScene, ThreeDimensionalSliceIsTheCrossSectionExtruded) {
+  const Scene s = load_scene(std::string(FIBRESPH_SOURCE_DIR) + "/examples/casting_slice_3d.json");
+  const auto setup = make_setup<3>(s);
+  ASSERT_EQ(setup.seeding.casting.moulds.size(), 1u);
+  EXPECT_DOUBLE_EQ(setup.seeding.casting.hoppers[0].outlet_y, 0.3);  // z of the outlet
+  EXPECT_DOUBLE_EQ(setup.seeding.casting.cutouts[0].centre[1], 0.1);
+  EXPECT_DOUBLE_EQ(setup.seeding.extrusion_length, 0.06);
+}
+
+TEST(CastingScene, ThreeDimensionalCastingNeedsAPeriodicSpan) {
+  const std::string scene = std::string(FIBRESPH_SOURCE_DIR) + "/examples/casting_slice_3d.json";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"domain.periodic=[false,false,false]"}, "domain.periodic"},
+      {{"moulds.0.size=[0.2,0.05,0.2]"}, "moulds.0.size"},
+      {{"polygons=[{\"vertices\":[[0,0,0],[0.1,0,0],[0,0,0.1]]}]"}, "polygons.0"}};
+  for (const auto& [overrides, key] : cases) {
+    try {
+      make_setup<3>(load_scene(scene, overrides));
+      ADD_FAILURE() << "accepted " << overrides[0];
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("key '" + key + "'"), std::string::npos) << e.what();
+    }
   }
 }
 

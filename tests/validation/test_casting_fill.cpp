@@ -81,5 +81,32 @@ TEST(CastingGate, HoldsTheMixUntilItOpens) {
   EXPECT_EQ(open.leaked, 0);
 }
 
+// The 3D slice (examples/casting_slice_3d.json): the mix starts through the outlet lips of the
+// extruded hopper without a particle leaking into a wall, and the mass stays exact.
+TEST(CastingFill3D, MixLeavesTheHopperWithoutLeaking) {
+  const io::Scene s = io::load_scene(testing::example_path("casting_slice_3d.json"));
+  auto setup = io::make_setup<3>(s);
+  Simulation<3> sim(setup.settings, geometry::seed_particles(setup.seeding));
+  const auto& d = setup.settings.domain;
+  const postproc::CastingMetrics metrics(setup.seeding.casting, setup.seeding.r0, setup.seeding.layers,
+                                         Vec<2>(d.lower[0], d.lower[2]), Vec<2>(d.upper[0], d.upper[2]),
+                                         d.upper[1] - d.lower[1]);
+  const int fluid = sim.particles().fluid_count;
+  const double mass = sim.particles().mass.head(fluid).sum();
+  const double hopper = metrics.sample(sim.particles()).hopper_mass;
+  EXPECT_NEAR(hopper, mass, 1e-9 * mass);
+  postproc::CastingSample sample;
+  for (double t = 0.05; t <= 0.15 + 1e-9; t += 0.05) {
+    sim.advance(t);
+    sample = metrics.sample(sim.particles());
+    ASSERT_EQ(sample.leaked, 0) << "t = " << t;
+  }
+  EXPECT_EQ(sim.particles().fluid_count, fluid);
+  EXPECT_EQ(sim.particles().mass.head(fluid).sum(), mass);
+  EXPECT_LT(sample.front_y, 0.3 - 0.03) << "the mix has not left the outlet";
+  EXPECT_LT(sample.hopper_mass, mass);
+  RecordProperty("wall_penetration_r0", testing::scientific(sample.wall_penetration / setup.seeding.r0));
+}
+
 }  // namespace
 }  // namespace fibresph
