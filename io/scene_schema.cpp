@@ -109,15 +109,15 @@ std::vector<KeySpec> build() {
       number("walls[].friction_stress", 0.0, "Pa", "Threshold of a friction wall: no-slip below this wall shear stress, slipping with the stress held at it above (Tresca).", 0.0),
       derived_vector("walls[].velocity", "m/s", "Tangential velocity of the wall surface (a lid, a belt); default 0."),
 
-      list("moulds", false, "2D: open-topped moulds (the paper's 200 x 200 mm section), walls built with CGAL, 2 x layers x r0 thick."),
+      list("moulds", false, "Open-topped moulds (the paper's 200 x 200 mm section), walls built with CGAL, 2 x layers x r0 thick. In 3D every casting shape is its x-z cross-section (z up) extruded along y, over a domain periodic in y: a slice of a long beam."),
       text("moulds[].name", "", "Name used in messages and metrics; default mould<index>."),
       vector("moulds[].min", json(), "m", "Lower left corner of the mould cavity."),
-      vector("moulds[].size", json(), "m", "Width and height of the cavity."),
+      vector("moulds[].size", json(), "m", "Width and height of the cavity (3D: width, the periodic length, height)."),
       choice("moulds[].condition", "no_slip", {"no_slip", "free_slip", "navier_slip", "friction"}, "Velocity condition at the mould walls."),
       number("moulds[].slip_length", 0.0, "m", "Navier slip length b of a navier_slip wall: u_t = b du_t/dn at the surface (> 0 there).", 0.0),
       number("moulds[].friction_stress", 0.0, "Pa", "Threshold of a friction wall: no-slip below this wall shear stress, slipping with the stress held at it above (Tresca).", 0.0),
 
-      list("hoppers", false, "2D: hoppers with straight sides and a bottom outlet, holding the mix at t = 0."),
+      list("hoppers", false, "Hoppers with straight sides and a bottom outlet, holding the mix at t = 0."),
       text("hoppers[].name", "", "Name used in messages and metrics; default hopper<index>."),
       vector("hoppers[].outlet_centre", json(), "m", "Centre of the outlet opening (its height is the outlet's)."),
       positive("hoppers[].outlet_width", json(), "m", "Width of the outlet opening (at least 3 r0)."),
@@ -129,7 +129,7 @@ std::vector<KeySpec> build() {
       number("hoppers[].slip_length", 0.0, "m", "Navier slip length b of a navier_slip wall: u_t = b du_t/dn at the surface (> 0 there).", 0.0),
       number("hoppers[].friction_stress", 0.0, "Pa", "Threshold of a friction wall: no-slip below this wall shear stress, slipping with the stress held at it above (Tresca).", 0.0),
 
-      list("cutouts", false, "2D: solid circular cut-outs (duct formers), e.g. the paper's 90 mm circle at the mould centre."),
+      list("cutouts", false, "Solid circular cut-outs (duct formers), e.g. the paper's 90 mm circle at the mould centre; in 3D cylinders along y."),
       text("cutouts[].name", "", "Name used in messages; default cutout<index>."),
       vector("cutouts[].centre", json(), "m", "Centre of the circle."),
       positive("cutouts[].radius", json(), "m", "Radius of the circle."),
@@ -137,7 +137,7 @@ std::vector<KeySpec> build() {
       number("cutouts[].slip_length", 0.0, "m", "Navier slip length b of a navier_slip wall: u_t = b du_t/dn at the surface (> 0 there).", 0.0),
       number("cutouts[].friction_stress", 0.0, "Pa", "Threshold of a friction wall: no-slip below this wall shear stress, slipping with the stress held at it above (Tresca).", 0.0),
 
-      list("polygons", false, "2D: solid walls of the user's own shape, each a simple polygon."),
+      list("polygons", false, "2D only: solid walls of the user's own shape, each a simple polygon (3D meshes are not supported yet)."),
       text("polygons[].name", "", "Name used in messages; default polygon<index>."),
       {"polygons[].vertices", KeyType::point_list, json(), true, {}, {}, false, {}, "m",
        "Corners of the polygon in order (either orientation), at least three; it must not cross itself."},
