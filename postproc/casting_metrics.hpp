@@ -35,9 +35,10 @@ class CastingMetrics {
   geometry::Casting2D casting_;
   geometry::Solid2D walls_;
   std::vector<geometry::BoundaryLoop> surface_;
-  double r0_ = 0.0, length_ = 1.0;
+  double r0_ = 0.0;
   double cavity_area_ = 0.0, cavity_width_ = 0.0;
   Vec<2> domain_min_, domain_max_;
+  double length_ = 1.0;
 };
 
 }  // namespace fibresph::postproc
