@@ -546,25 +546,24 @@ SceneSetup<D> make_setup(const Scene& scene) {
     auto& casting = g.casting;
     std::vector<WallCondition> conditions;
     std::vector<double> slip_lengths, friction_stresses;
+    auto add_condition = [&](const json& shape) {
+      conditions.push_back(wall_condition_from_name(shape["condition"]));
+      slip_lengths.push_back(shape["slip_length"]);
+      friction_stresses.push_back(shape["friction_stress"]);
+    };
     for (const auto& m : shapes["moulds"]) {
       casting.moulds.push_back({m["name"], p2(m["min"]), p2(m["size"])});
-      conditions.push_back(wall_condition_from_name(m["condition"]));
-      slip_lengths.push_back(m["slip_length"]);
-      friction_stresses.push_back(m["friction_stress"]);
+      add_condition(m);
     }
     for (const auto& h : shapes["hoppers"]) {
       const Vec<2> c = p2(h["outlet_centre"]);
       casting.hoppers.push_back({h["name"], c[0], c[1], h["outlet_width"], h["top_width"], h["height"], h["fill_height"],
                                  h["gate_open_time"]});
-      conditions.push_back(wall_condition_from_name(h["condition"]));
-      slip_lengths.push_back(h["slip_length"]);
-      friction_stresses.push_back(h["friction_stress"]);
+      add_condition(h);
     }
     for (const auto& cut : shapes["cutouts"]) {
       casting.cutouts.push_back({cut["name"], p2(cut["centre"]), cut["radius"]});
-      conditions.push_back(wall_condition_from_name(cut["condition"]));
-      slip_lengths.push_back(cut["slip_length"]);
-      friction_stresses.push_back(cut["friction_stress"]);
+      add_condition(cut);
     }
     for (std::size_t i = 0; i < shapes["polygons"].size(); ++i) {
       const json& p = shapes["polygons"][i];
@@ -576,9 +575,7 @@ SceneSetup<D> make_setup(const Scene& scene) {
         fail(scene.source, "polygons." + std::to_string(i) + ".vertices", error.what());
       }
       casting.polygons.push_back(polygon);
-      conditions.push_back(wall_condition_from_name(p["condition"]));
-      slip_lengths.push_back(p["slip_length"]);
-      friction_stresses.push_back(p["friction_stress"]);
+      add_condition(p);
     }
     const auto walls = geometry::casting_walls(casting);
     for (std::size_t w = 0; w < walls.size(); ++w) {

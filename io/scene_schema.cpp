@@ -67,9 +67,23 @@ KeySpec list(std::string path, bool required, std::string doc) {
   return k;
 }
 
+// The velocity condition keys every list of walls has (walls, moulds, hoppers, cut-outs, polygons).
+std::vector<KeySpec> wall_condition_keys(const std::string& list) {
+  return {
+      choice(list + ".condition", "no_slip", {"no_slip", "free_slip", "navier_slip", "friction"},
+             "Velocity condition at the surface: no_slip, free_slip (no tangential stress), navier_slip (needs slip_length), friction (needs friction_stress)."),
+      number(list + ".slip_length", 0.0, "m",
+             "Navier slip length b of a navier_slip wall: u_t = b du_t/dn at the surface (> 0 there).", 0.0),
+      number(list + ".friction_stress", 0.0, "Pa",
+             "Threshold of a friction wall: no-slip below this wall shear stress, slipping with the stress held at it "
+             "above (Tresca).",
+             0.0),
+  };
+}
+
 std::vector<KeySpec> build() {
   const auto solvers = linear_solver_names();
-  return {
+  std::vector<KeySpec> keys = {
       text("name", "", "Name of the scene, shown in logs; defaults to the file name."),
       text("description", "", "Free text describing the scene."),
 
@@ -104,18 +118,12 @@ std::vector<KeySpec> build() {
       vector("walls[].max", json(), "m", "Upper corner of the box inside."),
       {"walls[].open", KeyType::faces, json::array(), false, {}, {}, false, {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"},
        "", "Faces left open (no wall), e.g. [\"ymax\"] for an open-topped tank; faces along a periodic axis must be open."},
-      choice("walls[].condition", "no_slip", {"no_slip", "free_slip", "navier_slip", "friction"}, "Velocity condition at the wall."),
-      number("walls[].slip_length", 0.0, "m", "Navier slip length b of a navier_slip wall: u_t = b du_t/dn at the surface (> 0 there).", 0.0),
-      number("walls[].friction_stress", 0.0, "Pa", "Threshold of a friction wall: no-slip below this wall shear stress, slipping with the stress held at it above (Tresca).", 0.0),
       derived_vector("walls[].velocity", "m/s", "Tangential velocity of the wall surface (a lid, a belt); default 0."),
 
       list("moulds", false, "Open-topped moulds (the paper's 200 x 200 mm section), walls built with CGAL, 2 x layers x r0 thick. In 3D every casting shape is its x-z cross-section (z up) extruded along y, over a domain periodic in y: a slice of a long beam."),
       text("moulds[].name", "", "Name used in messages and metrics; default mould<index>."),
       vector("moulds[].min", json(), "m", "Lower left corner of the mould cavity."),
       vector("moulds[].size", json(), "m", "Width and height of the cavity (3D: width, the periodic length, height)."),
-      choice("moulds[].condition", "no_slip", {"no_slip", "free_slip", "navier_slip", "friction"}, "Velocity condition at the mould walls."),
-      number("moulds[].slip_length", 0.0, "m", "Navier slip length b of a navier_slip wall: u_t = b du_t/dn at the surface (> 0 there).", 0.0),
-      number("moulds[].friction_stress", 0.0, "Pa", "Threshold of a friction wall: no-slip below this wall shear stress, slipping with the stress held at it above (Tresca).", 0.0),
 
       list("hoppers", false, "Hoppers with straight sides and a bottom outlet, holding the mix at t = 0."),
       text("hoppers[].name", "", "Name used in messages and metrics; default hopper<index>."),
@@ -125,25 +133,16 @@ std::vector<KeySpec> build() {
       positive("hoppers[].height", json(), "m", "Height of the sides above the outlet."),
       number("hoppers[].fill_height", 0.0, "m", "Height of the mix above the outlet at t = 0; 0 = just enough to fill the moulds.", 0.0),
       number("hoppers[].gate_open_time", 0.0, "s", "A gate closes the outlet until this time; 0 = no gate (the mix is released at t = 0).", 0.0),
-      choice("hoppers[].condition", "no_slip", {"no_slip", "free_slip", "navier_slip", "friction"}, "Velocity condition at the hopper walls."),
-      number("hoppers[].slip_length", 0.0, "m", "Navier slip length b of a navier_slip wall: u_t = b du_t/dn at the surface (> 0 there).", 0.0),
-      number("hoppers[].friction_stress", 0.0, "Pa", "Threshold of a friction wall: no-slip below this wall shear stress, slipping with the stress held at it above (Tresca).", 0.0),
 
       list("cutouts", false, "Solid circular cut-outs (duct formers), e.g. the paper's 90 mm circle at the mould centre; in 3D cylinders along y."),
       text("cutouts[].name", "", "Name used in messages; default cutout<index>."),
       vector("cutouts[].centre", json(), "m", "Centre of the circle."),
       positive("cutouts[].radius", json(), "m", "Radius of the circle."),
-      choice("cutouts[].condition", "no_slip", {"no_slip", "free_slip", "navier_slip", "friction"}, "Velocity condition at the cut-out surface."),
-      number("cutouts[].slip_length", 0.0, "m", "Navier slip length b of a navier_slip wall: u_t = b du_t/dn at the surface (> 0 there).", 0.0),
-      number("cutouts[].friction_stress", 0.0, "Pa", "Threshold of a friction wall: no-slip below this wall shear stress, slipping with the stress held at it above (Tresca).", 0.0),
 
       list("polygons", false, "2D only: solid walls of the user's own shape, each a simple polygon (3D meshes are not supported yet)."),
       text("polygons[].name", "", "Name used in messages; default polygon<index>."),
       {"polygons[].vertices", KeyType::point_list, json(), true, {}, {}, false, {}, "m",
        "Corners of the polygon in order (either orientation), at least three; it must not cross itself."},
-      choice("polygons[].condition", "no_slip", {"no_slip", "free_slip", "navier_slip", "friction"}, "Velocity condition at the polygon surface."),
-      number("polygons[].slip_length", 0.0, "m", "Navier slip length b of a navier_slip wall: u_t = b du_t/dn at the surface (> 0 there).", 0.0),
-      number("polygons[].friction_stress", 0.0, "Pa", "Threshold of a friction wall: no-slip below this wall shear stress, slipping with the stress held at it above (Tresca).", 0.0),
 
       list("fluid", false, "Blocks of fluid, each filled with particles on a lattice of spacing r0 (needed unless a hopper holds the mix)."),
       vector("fluid[].min", json(), "m", "Lower corner of the block."),
@@ -189,6 +188,14 @@ std::vector<KeySpec> build() {
       positive("shifting.coefficient", 2.0, "-", "A in D = A h |u| dt.", 100.0),
       positive("shifting.max_fraction", 0.2, "-", "Largest shift per step as a fraction of r0.", 1.0),
   };
+  for (const std::string list : {"walls[]", "moulds[]", "hoppers[]", "cutouts[]", "polygons[]"}) {
+    auto last = keys.end();
+    for (auto k = keys.begin(); k != keys.end(); ++k)
+      if (k->path.rfind(list + ".", 0) == 0) last = k;
+    const auto extra = wall_condition_keys(list);
+    keys.insert(last + 1, extra.begin(), extra.end());
+  }
+  return keys;
 }
 
 std::string type_name(const KeySpec& k) {
