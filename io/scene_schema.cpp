@@ -10,9 +10,17 @@ using nlohmann::json;
 
 namespace {
 
+KeySpec make_key(std::string path, KeyType type, json default_value) {
+  KeySpec k;
+  k.path = std::move(path);
+  k.type = type;
+  k.default_value = std::move(default_value);
+  return k;
+}
+
 KeySpec number(std::string path, json def, std::string unit, std::string doc, std::optional<double> min = {},
                std::optional<double> max = {}, bool exclusive_min = false) {
-  KeySpec k{std::move(path), KeyType::number, std::move(def)};
+  KeySpec k = make_key(std::move(path), KeyType::number, std::move(def));
   k.required = k.default_value.is_null();
   k.minimum = min;
   k.maximum = max;
@@ -25,31 +33,31 @@ KeySpec positive(std::string path, json def, std::string unit, std::string doc, 
   return number(std::move(path), std::move(def), std::move(unit), std::move(doc), 0.0, max, true);
 }
 KeySpec integer(std::string path, int def, int min, int max, std::string doc) {
-  KeySpec k{std::move(path), KeyType::integer, def};
+  KeySpec k = make_key(std::move(path), KeyType::integer, def);
   k.minimum = min;
   k.maximum = max;
   k.doc = std::move(doc);
   return k;
 }
 KeySpec boolean(std::string path, bool def, std::string doc) {
-  KeySpec k{std::move(path), KeyType::boolean, def};
+  KeySpec k = make_key(std::move(path), KeyType::boolean, def);
   k.doc = std::move(doc);
   return k;
 }
 KeySpec choice(std::string path, std::string def, std::vector<std::string> choices, std::string doc) {
-  KeySpec k{std::move(path), KeyType::string, def.empty() ? json() : json(def)};
+  KeySpec k = make_key(std::move(path), KeyType::string, def.empty() ? json() : json(def));
   k.required = def.empty();
   k.choices = std::move(choices);
   k.doc = std::move(doc);
   return k;
 }
 KeySpec text(std::string path, json def, std::string doc) {
-  KeySpec k{std::move(path), KeyType::string, std::move(def)};
+  KeySpec k = make_key(std::move(path), KeyType::string, std::move(def));
   k.doc = std::move(doc);
   return k;
 }
 KeySpec vector(std::string path, json def, std::string unit, std::string doc) {
-  KeySpec k{std::move(path), KeyType::vector, std::move(def)};
+  KeySpec k = make_key(std::move(path), KeyType::vector, std::move(def));
   k.required = k.default_value.is_null();
   k.unit = std::move(unit);
   k.doc = std::move(doc);
@@ -61,7 +69,7 @@ KeySpec derived_vector(std::string path, std::string unit, std::string doc) {
   return k;
 }
 KeySpec list(std::string path, bool required, std::string doc) {
-  KeySpec k{std::move(path), KeyType::object_list, required ? json() : json::array()};
+  KeySpec k = make_key(std::move(path), KeyType::object_list, required ? json() : json::array());
   k.required = required;
   k.doc = std::move(doc);
   return k;

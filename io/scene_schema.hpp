@@ -13,7 +13,7 @@ enum class KeyType { number, integer, boolean, string, vector, flags, faces, obj
 
 struct KeySpec {
   std::string path;  // dotted; "[]" marks the items of a list: "walls[].condition"
-  KeyType type;
+  KeyType type = KeyType::number;
   nlohmann::json default_value;  // null: required (or no default, see `required`)
   bool required = false;
   std::optional<double> minimum, maximum;
