@@ -1,6 +1,7 @@
 #include "postproc/casting_metrics.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace fibresph::postproc {
@@ -19,6 +20,27 @@ CastingMetrics::CastingMetrics(const geometry::Casting2D& casting, double r0, in
   r0_ = r0;
   cavity_area_ = built.mould_cavity_area;
   for (const auto& m : casting.moulds) cavity_width_ += m.size[0];
+
+  cell_ = 0.5 * r0;
+  cells_x_ = static_cast<int>(std::ceil((domain_max[0] - domain_min[0]) / cell_));
+  cells_y_ = static_cast<int>(std::ceil((domain_max[1] - domain_min[1]) / cell_));
+  cell_state_.assign(static_cast<std::size_t>(cells_x_) * cells_y_, 2);
+  for (int j = 0; j < cells_y_; ++j)
+    for (int i = 0; i < cells_x_; ++i) {
+      const Vec<2> centre = domain_min + cell_ * Vec<2>(i + 0.5, j + 0.5);
+      // A cell whose centre is farther from every surface than its half-diagonal lies wholly
+      // on one side.
+      if (geometry::distance_to_boundary(surface_, centre) > 0.75 * cell_)
+        cell_state_[static_cast<std::size_t>(j) * cells_x_ + i] = walls_.contains(centre) ? 1 : 0;
+    }
+}
+
+bool CastingMetrics::inside_walls(const Vec<2>& x) const {
+  const int i = static_cast<int>(std::floor((x[0] - domain_min_[0]) / cell_));
+  const int j = static_cast<int>(std::floor((x[1] - domain_min_[1]) / cell_));
+  if (i < 0 || j < 0 || i >= cells_x_ || j >= cells_y_) return walls_.contains(x);
+  const auto state = cell_state_[static_cast<std::size_t>(j) * cells_x_ + i];
+  return state == 2 ? walls_.contains(x) : state == 1;
 }
 
 std::vector<std::string> CastingMetrics::columns() {
@@ -48,7 +70,7 @@ CastingSample CastingMetrics::sample(const ParticleSet<D>& q) const {
     // A particle may sit a little inside a wall's surface for a while after an impact; deeper
     // than half a spacing it has gone through the wall layer.
     double depth = 0.0;
-    if (!outside && walls_.contains(x)) {
+    if (!outside && inside_walls(x)) {
       depth = geometry::distance_to_boundary(surface_, x);
       out.wall_penetration = std::max(out.wall_penetration, depth);
     }

@@ -2,6 +2,7 @@
 // Per-step numbers of a casting (issue 3's metrics.csv columns), from the fluid particles and the
 // scene's shapes: how full the moulds are, how much mix is left in the hoppers, where the mix's
 // front is, and whether any particle has leaked into a wall or out of the domain.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,12 @@ class CastingMetrics {
   geometry::Casting2D casting_;
   geometry::Solid2D walls_;
   std::vector<geometry::BoundaryLoop> surface_;
+  // Cells of r0 / 2 over the domain, classified once: 0 clear of the walls, 1 inside a wall,
+  // 2 near a surface (only there does a particle need the exact CGAL inside test).
+  bool inside_walls(const Vec<2>& x) const;
+  std::vector<std::uint8_t> cell_state_;
+  int cells_x_ = 0, cells_y_ = 0;
+  double cell_ = 0.0;
   double r0_ = 0.0;
   double cavity_area_ = 0.0, cavity_width_ = 0.0;
   Vec<2> domain_min_, domain_max_;

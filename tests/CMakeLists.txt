@@ -18,7 +18,7 @@ function(fibresph_test name)
 endfunction()
 
 fibresph_test(test_sim SOURCES sim/test_kernel.cpp sim/test_neighbours.cpp sim/test_rheology.cpp LIBS fibresph_sim)
-fibresph_test(test_geometry SOURCES geometry/test_solid_2d.cpp geometry/test_casting.cpp LIBS fibresph_geometry)
+fibresph_test(test_geometry SOURCES geometry/test_solid_2d.cpp geometry/test_casting.cpp LIBS fibresph_postproc)
 fibresph_test(test_io SOURCES io/test_scene.cpp io/test_casting_scene.cpp io/test_vtk_writers.cpp io/test_command_line.cpp
               LIBS fibresph_io ${VTK_LIBRARIES})
 add_dependencies(test_io fibresph)

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "geometry/casting_2d.hpp"
+#include "postproc/casting_metrics.hpp"
 
 namespace fibresph::geometry {
 namespace {
@@ -66,6 +67,22 @@ TEST(Casting2D, RefusesAHopperThatCannotHoldTheMould) {
   Casting2D c = paper_cut_out_scene();
   c.hoppers[0].height = 0.05;
   EXPECT_THROW(build_casting(c, r0, layers, Vec<2>(-0.15, -0.1)), std::invalid_argument);
+}
+
+// The leak counter: a particle in the cavity, one a little inside the mould floor's surface (a
+// penetration, not a leak), one two spacings deep in the floor and one deep in the side wall.
+TEST(CastingMetrics, TellsPenetrationFromLeaks) {
+  const postproc::CastingMetrics metrics(paper_cut_out_scene(), r0, layers, Vec<2>(-0.15, -0.1), Vec<2>(0.35, 0.65));
+  ParticleSet<2> q;
+  q.fluid_count = 4;
+  q.position.resize(2, 4);
+  q.position << 0.05, 0.05, 0.05, -0.012, 0.05, -0.2 * r0, -2 * r0, 0.1;
+  q.mass = Eigen::VectorXd::Constant(4, 1.0);
+  q.density = Eigen::VectorXd::Constant(4, 1.0);
+  const auto s = metrics.sample(q);
+  EXPECT_EQ(s.leaked, 2);
+  EXPECT_NEAR(s.wall_penetration, 0.012, 1e-12);  // the side-wall particle, 12 mm from the cavity
+  EXPECT_NEAR(s.front_y, -2 * r0, 1e-12);
 }
 
 }  // namespace
