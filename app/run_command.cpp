@@ -119,6 +119,9 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
   }
   progress.finish();
   const auto& r = simulation.last_record();
+  if (!options.quiet && simulation.came_to_rest_at() >= 0.0)
+    std::printf("fibresph: the mix came to rest at t = %g s (rms speed below time.rest_speed = %g m/s for %g s)\n",
+                simulation.came_to_rest_at(), setup.settings.rest_speed, setup.settings.rest_duration);
   if (!options.quiet)
     std::printf("fibresph: done: %ld steps to t = %g s in %.1f s; ParaView files: %s (metrics: %s)\n", r.step, r.time,
                 r.wall_seconds, writer.series().pvd_path().c_str(), (dir / "metrics.csv").c_str());

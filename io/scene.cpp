@@ -512,6 +512,8 @@ SceneSetup<D> make_setup(const Scene& scene) {
     if (c.max_speed == 0.0) c.max_speed = std::numeric_limits<double>::infinity();
   }
   c.end_time = s["time"]["end"];
+  c.rest_speed = s["time"]["rest_speed"];
+  c.rest_duration = s["time"]["rest_duration"];
   c.alpha1 = s["time"]["alpha1"];
   c.alpha2 = s["time"]["alpha2"];
   c.force_coefficient = s["time"]["force_coefficient"];

@@ -161,6 +161,8 @@ std::vector<KeySpec> build() {
       positive("time.alpha1", 0.1, "-", "CFL coefficient of paper eq. 12: dt <= alpha1 r0 / V_max.", 1.0),
       positive("time.alpha2", 0.1, "-", "Viscous coefficient of paper eq. 12: dt <= alpha2 r0^2 rho / mu (explicit viscosity).", 1.0),
       positive("time.force_coefficient", 0.25, "-", "Body-force limit dt <= c sqrt(h / |g|).", 1.0),
+      number("time.rest_speed", 0.0, "m/s", "End of filling: the run stops before time.end once the mix's rms speed sqrt(2 E_k / M) has stayed below this for time.rest_duration (counted once every gate is open); 0 = run to time.end.", 0.0),
+      positive("time.rest_duration", 0.2, "s", "How long the mix must stay below time.rest_speed."),
       number("time.dt", 0.0, "s", "Fixed time step; 0 = adaptive (eq. 12).", 0.0),
       number("time.dt_max", 0.0, "s", "Upper bound on the adaptive time step; 0 = none.", 0.0),
 
@@ -192,7 +194,7 @@ std::vector<KeySpec> build() {
              "A fluid particle faster than this ends the run as unstable (exit 3); 0 = 10 x (sqrt(2 |g| L) + the fastest initial or wall speed), L the domain diagonal.",
              0.0),
 
-      boolean("shifting.enabled", false, "Fickian particle shifting (Lind et al. 2012), off in unyielded plugs."),
+      boolean("shifting.enabled", true, "Fickian particle shifting (Lind et al. 2012), off in unyielded plugs. Without it ISPH particles cluster in shear flow until the run blows up (Poiseuille: 3-5 s)."),
       positive("shifting.coefficient", 2.0, "-", "A in D = A h |u| dt.", 100.0),
       positive("shifting.max_fraction", 0.2, "-", "Largest shift per step as a fraction of r0.", 1.0),
   };

@@ -44,10 +44,15 @@ PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const Nei
   unknown_.assign(n, -1);
   field_.resize(n);
   for (int a = 0; a < n; ++a) field_[a] = particles.free_surface[a] ? (increment ? -particles.pressure[a] : 0.0) : 0.0;
-  // A group of fluid particles with no free-surface particle among them (a tank with a lid, a
-  // drop squeezed against a wall, a particle touching walls only) leaves the PPE without a
-  // pressure level there, and the matrix singular. Each such group keeps its level at one of its
-  // particles: the pure Neumann problem, group by group (union-find over fluid pairs).
+  // A group of fluid particles with no free-surface particle among them (a channel, a tank with a
+  // lid, a drop squeezed against a wall) is a pure Neumann problem: singular, and solvable only if
+  // its right-hand side sums to zero, which the discrete one does not quite (the kernel-corrected
+  // divergence is not conservative, and the deferred-correction sweeps add to it). Pinning one
+  // particle would pour that mismatch into it as a point source, which in a closed channel grows
+  // into a wave along the wall next to the pin until the run blows up (Poiseuille, 3-5 s). So each
+  // closed group's right-hand side is made compatible (its volume-weighted mean removed, every
+  // sweep), and a weak tie to the previous pressure, 1e-6 of the diagonal, fixes its level at the
+  // old mean without a point source. Groups come from union-find over fluid pairs.
   std::vector<int> group(n);
   for (int a = 0; a < n; ++a) group[a] = a;
   auto root = [&](int a) {
@@ -62,21 +67,21 @@ PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const Nei
         if (ra != rb) group[std::max(ra, rb)] = std::min(ra, rb);
       }
     }
-  std::vector<char> has_level(n, 0);
+  std::vector<char> open(n, 0);
   for (int a = 0; a < n; ++a)
-    if (particles.free_surface[a]) has_level[root(a)] = 1;
+    if (particles.free_surface[a]) open[root(a)] = 1;
   int unknowns = 0;
+  closed_group_.clear();
   for (int a = 0; a < n; ++a) {
-    const int r = root(a);
     if (particles.free_surface[a]) continue;
-    if (!has_level[r]) {
-      has_level[r] = 1;  // the group's first particle fixes its level
-      field_[a] = increment ? 0.0 : particles.pressure[a];
-      continue;
-    }
+    const int r = root(a);
+    closed_group_.push_back(open[r] ? -1 : r);
     unknown_[a] = unknowns++;
   }
   report.unknowns = unknowns;
+  any_closed_ = std::any_of(closed_group_.begin(), closed_group_.end(), [](int g) { return g >= 0; });
+  unknown_volume_.resize(unknowns);
+  tie_rhs_.setZero(unknowns);
   std::vector<int> start(n + 1, 0);
   for (int a = 0; a < n; ++a) {
     int entries = 0;
@@ -120,8 +125,14 @@ PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const Nei
         rhs += c * walls.pressure_difference(b, neighbours.r(p), ua, rho, settings_.gravity, dt, increment);
       }
     }
-    triplets_[start[a]] = {row, row, diagonal};
     base_rhs_[row] = rhs - volume[a] * rho / dt * divergence;
+    unknown_volume_[row] = volume[a];
+    if (closed_group_[row] >= 0) {
+      const double tie = 1e-6 * diagonal;
+      diagonal += tie;
+      tie_rhs_[row] = tie * (increment ? 0.0 : particles.pressure[a]);
+    }
+    triplets_[start[a]] = {row, row, diagonal};
     truncation_.col(row) = truncation;
     solution_[row] = increment ? 0.0 : particles.pressure[a];
   }
@@ -152,6 +163,7 @@ PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const Nei
       }
       previous_ = solution_;
     }
+    if (any_closed_) make_compatible(rhs_, n);
     const SolveReport solve = solver_->solve(rhs_, solution_);
     report.iterations += solve.iterations;
     report.residual = solve.residual;
@@ -167,6 +179,23 @@ PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const Nei
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) particles.pressure[a] = increment ? particles.pressure[a] + field_[a] : field_[a];
   return report;
+}
+
+template <int D>
+void PressureProjection<D>::make_compatible(Eigen::VectorXd& rhs, int fluid_count) {
+  group_sum_.assign(fluid_count, 0.0);
+  group_volume_.assign(fluid_count, 0.0);
+  const int unknowns = static_cast<int>(rhs.size());
+  for (int row = 0; row < unknowns; ++row) {
+    const int g = closed_group_[row];
+    if (g < 0) continue;
+    group_sum_[g] += rhs[row];
+    group_volume_[g] += unknown_volume_[row];
+  }
+  for (int row = 0; row < unknowns; ++row) {
+    const int g = closed_group_[row];
+    if (g >= 0) rhs[row] += tie_rhs_[row] - unknown_volume_[row] * group_sum_[g] / group_volume_[g];
+  }
 }
 
 template <int D>

@@ -59,6 +59,13 @@ class PressureProjection {
   std::unique_ptr<LinearSolver> solver_;
   std::vector<int> unknown_;  // fluid particle -> unknown index, -1 for Dirichlet
   bool increment_ = false;
+  // Closed groups (no free-surface particle): per unknown row its group (-1 if open), volume and
+  // the weak tie to the previous pressure.
+  void make_compatible(Eigen::VectorXd& rhs, int fluid_count);
+  std::vector<int> closed_group_;
+  bool any_closed_ = false;
+  Eigen::VectorXd unknown_volume_, tie_rhs_;
+  std::vector<double> group_sum_, group_volume_;
   Eigen::VectorXd field_;     // the solved field per fluid particle (p, or its increment)
   std::vector<Eigen::Triplet<double>> triplets_;
   SparseMatrix matrix_;

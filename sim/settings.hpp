@@ -75,11 +75,15 @@ struct SimulationSettings {
   double max_speed = 0.0;  // a fluid particle faster than this ends the run as unstable; 0 = no limit
   double free_surface_threshold = 0.0;  // div r below this marks a free-surface particle; 0 = 1.5 (2D) / 2.4 (3D)
 
-  bool shifting = false;
+  bool shifting = true;  // without it a sheared ISPH lattice clusters and blows up (docs/validation.md)
   double shifting_coefficient = 2.0;  // A in D = A h |u| dt (Lind et al. 2012)
   double shifting_max = 0.2;          // cap on |dr| as a fraction of r0
 
   double end_time = 1.0;
+  // The run ends early once the fluid's rms speed stays below rest_speed for rest_duration
+  // (sim/rest_criterion.hpp); 0 = run to end_time.
+  double rest_speed = 0.0;
+  double rest_duration = 0.2;
   double alpha1 = 0.1;        // CFL coefficient, paper eq. 12
   double alpha2 = 0.1;        // viscous coefficient, paper eq. 12 (explicit viscosity only)
   double force_coefficient = 0.25;  // dt <= c sqrt(h / |g|), needed while V_max = 0

@@ -8,7 +8,8 @@ namespace fibresph {
 
 template <int D>
 Simulation<D>::Simulation(SimulationSettings<D> settings, ParticleSet<D> particles)
-    : settings_(std::move(settings)), particles_(std::move(particles)), stepper_(settings_, particles_) {}
+    : settings_(std::move(settings)), particles_(std::move(particles)), stepper_(settings_, particles_),
+      rest_(settings_.rest_speed, settings_.rest_duration) {}
 
 template <int D>
 void Simulation<D>::fill_record(const StepReport& report) {
@@ -16,14 +17,16 @@ void Simulation<D>::fill_record(const StepReport& report) {
   record_.time = time_;
   record_.step = step_;
   record_.dt = report.dt;
-  double energy = 0.0, max_speed = 0.0;
+  double energy = 0.0, max_speed = 0.0, mass = 0.0;
   for (int a = 0; a < n; ++a) {
     const double v2 = particles_.velocity.col(a).squaredNorm();
     energy += 0.5 * particles_.mass[a] * v2;
+    mass += particles_.mass[a];
     max_speed = std::max(max_speed, v2);
   }
   record_.kinetic_energy = energy;
   record_.max_speed = std::sqrt(max_speed);
+  record_.rms_speed = mass > 0.0 ? std::sqrt(2.0 * energy / mass) : 0.0;
   record_.ppe_iterations = report.pressure.iterations;
   record_.ppe_residual = report.pressure.residual;
   record_.viscous_iterations = report.viscous.iterations;
@@ -106,11 +109,16 @@ void Simulation<D>::run(SimulationObserver<D>& observer) {
       throw;
     }
     observer.on_step(particles_, record_);
-    if (time_ >= next_frame * (1.0 - 1e-12)) {
+    const bool at_rest = rest_.update(time_, record_.rms_speed, std::isfinite(next_gate_time()));
+    if (at_rest || time_ >= next_frame * (1.0 - 1e-12)) {
       stepper_.refresh_diagnostics();
       observer.on_frame(particles_, record_, false);
       ++frame;
       next_frame = std::min(end, frame * interval);
+    }
+    if (at_rest) {
+      came_to_rest_at_ = rest_.resting_since();
+      return;
     }
   }
 }

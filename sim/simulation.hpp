@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "sim/guards.hpp"
+#include "sim/rest_criterion.hpp"
 #include "sim/stepper.hpp"
 
 namespace fibresph {
@@ -14,6 +15,7 @@ struct StepRecord {
   double dt = 0.0;
   double kinetic_energy = 0.0;  // of the fluid [J, or J/m in 2D]
   double max_speed = 0.0;
+  double rms_speed = 0.0;  // sqrt(2 E_k / M) of the fluid
   int ppe_iterations = 0;
   double ppe_residual = 0.0;
   int viscous_iterations = 0;
@@ -35,7 +37,7 @@ class Simulation {
  public:
   Simulation(SimulationSettings<D> settings, ParticleSet<D> particles);
 
-  // Runs to settings.end_time. Throws InstabilityError after handing the last good state to
+  // Runs to settings.end_time, or until the fluid has come to rest (settings.rest_speed). Throws InstabilityError after handing the last good state to
   // on_frame.
   void run(SimulationObserver<D>& observer);
 
@@ -51,6 +53,8 @@ class Simulation {
   double time() const { return time_; }
   long step_count() const { return step_; }
   const StepRecord& last_record() const { return record_; }
+  // The time from which the fluid was at rest when run() ended early; negative otherwise.
+  double came_to_rest_at() const { return came_to_rest_at_; }
 
  private:
   StepRecord take_step(double max_dt);
@@ -66,6 +70,8 @@ class Simulation {
   long step_ = 0;
   std::vector<bool> opened_;  // per wall: a gate already taken out
   StepRecord record_;
+  RestCriterion rest_;
+  double came_to_rest_at_ = -1.0;
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };
 

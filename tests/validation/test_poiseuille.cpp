@@ -65,6 +65,26 @@ TEST(Poiseuille, NewtonianSteadyProfile) {
   EXPECT_LE(p.l2, 0.005);
 }
 
+// Steady means steady: a divergence-free ISPH channel without particle shifting clusters and blows
+// up after 3.3 s (20 across) to 4.9 s (40 across), with |v_y| growing e-fold every ~0.8 s from
+// t = 1 s on. With the default shifting it stays put; ten seconds is 80 viscous times.
+TEST(Poiseuille, NewtonianChannelStaysSteadyForTenSeconds) {
+  auto sim = testing::make_simulation<2>("poiseuille_bingham_2d.json", channel(20, 0.25, 0.0));
+  const postproc::BinghamPoiseuille ref(16000.0, H, eta, 0.0, m);
+  const double u_max = ref.centre_velocity();
+  double worst_l2 = 0.0, worst_transverse = 0.0;
+  for (double t = 2.0; t <= 10.0 + 1e-9; t += 2.0) {
+    sim->advance(t);
+    const auto& q = sim->particles();
+    worst_l2 = std::max(worst_l2, compare(q, ref).l2);
+    for (int a = 0; a < q.fluid_count; ++a) worst_transverse = std::max(worst_transverse, std::abs(q.velocity(1, a)));
+  }
+  RecordProperty("worst_l2_error", testing::scientific(worst_l2));
+  RecordProperty("worst_transverse_speed", testing::scientific(worst_transverse / u_max));
+  EXPECT_LE(worst_l2, 0.01);
+  EXPECT_LE(worst_transverse / u_max, 0.005);
+}
+
 // Navier slip, u_t = b du_t/dn at both walls: u(y) = f / (2 eta) (H^2 - y^2 + 2 b H).
 TEST(Poiseuille, NavierSlipWallsMatchTheClosedForm) {
   constexpr double slip = 0.005, f = 16000.0;

@@ -2,6 +2,7 @@
 // stress (2 kPa) exceeds what its weight can overcome (rho g H = 1.2 kPa) stays at rest for 1 s.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "support/scene_runner.hpp"
@@ -27,6 +28,48 @@ TEST_P(StiffBlock, StaysAtRest) {
   RecordProperty("max_displacement_over_r0", testing::scientific(drift / sim->settings().r0));
   EXPECT_LE(worst_speed, 1e-4 * std::sqrt(g * H));
   EXPECT_LE(drift, 0.01 * sim->settings().r0);
+}
+
+// The same block with a yield stress its weight overcomes (tau0 = 200 Pa < rho g H = 1.2 kPa)
+// slumps and spreads; with time.rest_speed the run ends once it has settled, well before
+// time.end. The threshold is 1 cm/s and not lower because the settled heap keeps creeping at an
+// rms speed of 5-6 mm/s (the same at r0 = 2.5 mm; an open defect, docs/validation.md).
+TEST(SlumpingBlock, ComesToRestAndTheRunEndsThere) {
+  constexpr double rest_speed = 1e-2, rest_duration = 0.1, end = 5.0;
+  auto sim = testing::make_simulation<2>(
+      "bingham_block_2d.json", {"material.tau0=200", "resolution.r0=0.005", "time.end=" + std::to_string(end),
+                                // a floor wide enough that the heap never reaches its side walls
+                                "walls.0.min=[-0.2,0]", "walls.0.max=[0.4,0.1]", "domain.min=[-0.25,-0.05]",
+                                "domain.max=[0.45,0.15]",
+                                "time.rest_speed=" + std::to_string(rest_speed),
+                                "time.rest_duration=" + std::to_string(rest_duration)});
+  struct Watch : SimulationObserver<2> {
+    double top_speed = 0.0, last_rms = 0.0, slow_since = 0.0;
+    void on_step(const ParticleSet<2>&, const StepRecord& r) override {
+      top_speed = std::max(top_speed, r.rms_speed);
+      if (r.rms_speed >= rest_speed) slow_since = r.time;
+      last_rms = r.rms_speed;
+    }
+  } watch;
+  const auto& q = sim->particles();
+  auto width = [&] {
+    double lo = 1e9, hi = -1e9;
+    for (int a = 0; a < q.fluid_count; ++a) lo = std::min(lo, q.position(0, a)), hi = std::max(hi, q.position(0, a));
+    return hi - lo;
+  };
+  const double width0 = width();
+  const int count = q.fluid_count;
+  sim->run(watch);
+  RecordProperty("rest_time", testing::scientific(sim->came_to_rest_at()));
+  RecordProperty("spread", testing::scientific(width() / width0));
+  EXPECT_GT(watch.top_speed, 5 * rest_speed);              // it did flow
+  EXPECT_GT(width(), 1.2 * width0);                          // and spread
+  ASSERT_GT(sim->came_to_rest_at(), 0.0);                    // then the criterion fired
+  EXPECT_LT(sim->time(), end);                               // and ended the run early
+  EXPECT_NEAR(sim->time() - sim->came_to_rest_at(), rest_duration, 0.01);
+  EXPECT_NEAR(sim->came_to_rest_at(), watch.slow_since, 0.01);
+  EXPECT_LT(watch.last_rms, rest_speed);
+  EXPECT_EQ(q.fluid_count, count);
 }
 
 INSTANTIATE_TEST_SUITE_P(Regularisation, StiffBlock, ::testing::Values(1e5, 1e7),
