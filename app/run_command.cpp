@@ -26,18 +26,22 @@ template <int D>
 class RunFolderWriter final : public SimulationObserver<D> {
  public:
   // Extra metrics.csv columns, computed from the particles after every step (a casting's fill).
-  using ExtraColumns = std::function<std::vector<double>(const ParticleSet<D>&)>;
+  using ExtraColumns = std::function<std::vector<double>(const ParticleSet<D>&, const StepRecord&)>;
 
-  RunFolderWriter(const fs::path& dir, Progress& progress, std::vector<std::string> extra_names = {},
-                  ExtraColumns extra = {})
+  RunFolderWriter(const fs::path& dir, const Domain<D>& domain, Progress& progress,
+                  std::vector<std::string> extra_names = {}, ExtraColumns extra = {})
       : series_(dir, "particles"), metrics_(dir / "metrics.csv", std::move(extra_names)), extra_(std::move(extra)),
-        progress_(progress) {}
+        progress_(progress), dir_(dir), domain_(domain) {}
   void on_step(const ParticleSet<D>& particles, const StepRecord& r) override {
-    metrics_.write(r, extra_ ? extra_(particles) : std::vector<double>{});
+    metrics_.write(r, extra_ ? extra_(particles, r) : std::vector<double>{});
     progress_.update(r.time, r.step, r.dt, r.wall_seconds);
   }
   void on_frame(const ParticleSet<D>& particles, const StepRecord& r, bool) override {
     series_.add(io::make_particle_frame(particles, r.time, r.step));
+    if (!particles.fibres.empty()) {
+      if (!fibre_series_) fibre_series_ = std::make_unique<io::FibreSeries>(dir_, "fibres");
+      fibre_series_->add(io::make_fibre_frame(particles, domain_, r.time, r.step));
+    }
   }
   const io::ParticleSeries& series() const { return series_; }
 
@@ -46,11 +50,14 @@ class RunFolderWriter final : public SimulationObserver<D> {
   io::MetricsWriter metrics_;
   ExtraColumns extra_;
   Progress& progress_;
+  fs::path dir_;
+  Domain<D> domain_;
+  std::unique_ptr<io::FibreSeries> fibre_series_;  // only for a scene with fibres
 };
 
 // A folder that holds a previous run is only reused with --overwrite.
 void prepare_folder(const fs::path& dir, bool overwrite) {
-  const char* owned[] = {"particles.pvd", "particles", "metrics.csv", "scene.json"};
+  const char* owned[] = {"particles.pvd", "particles", "fibres.pvd", "fibres", "metrics.csv", "scene.json"};
   bool previous = false;
   for (const char* name : owned) previous = previous || fs::exists(dir / name);
   if (previous && !overwrite)
@@ -89,7 +96,12 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
   Simulation<D> simulation(setup.settings, std::move(particles));
   Progress progress(setup.settings.end_time, count, options.quiet);
   progress.message("fibresph: " + scene.name + " (" + std::to_string(D) + "D): " + std::to_string(fluid) +
-                   " fluid and " + std::to_string(count - fluid) + " boundary particles, " +
+                   " fluid" +
+                   (simulation.particles().fibres.empty()
+                        ? std::string()
+                        : " (" + std::to_string(simulation.particles().fibres.size()) + " fibres, " +
+                              to_string(setup.settings.fibre_constraint) + " constraint)") +
+                   " and " + std::to_string(count - fluid) + " boundary particles, " +
                    std::to_string(omp_get_max_threads()) + " thread(s)");
   std::vector<std::string> extra_names;
   typename RunFolderWriter<D>::ExtraColumns extra;
@@ -98,16 +110,28 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
     auto casting = std::make_shared<postproc::CastingMetrics>(
         setup.seeding.casting, setup.seeding.r0, setup.seeding.layers, Vec<2>(domain.lower[0], domain.lower[D - 1]),
         Vec<2>(domain.upper[0], domain.upper[D - 1]), D == 3 ? domain.upper[1] - domain.lower[1] : 1.0);
-    if (casting->active()) {
-      extra_names = postproc::CastingMetrics::columns();
-      extra = [casting](const ParticleSet<D>& particles) {
-        const auto s = casting->sample(particles);
-        return std::vector<double>{s.mould_fill_fraction, s.mould_fill_level, s.hopper_mass, s.front_y,
-                                   s.wall_penetration, static_cast<double>(s.leaked)};
-      };
+    const bool fibres = !simulation.particles().fibres.empty();
+    if (casting->active()) extra_names = postproc::CastingMetrics::columns();
+    if (fibres) {
+      extra_names.push_back("fibre_length_error");
+      extra_names.push_back("fibre_extra_solves");
     }
+    if (casting->active() || fibres)
+      extra = [casting, fibres](const ParticleSet<D>& particles, const StepRecord& r) {
+        std::vector<double> values;
+        if (casting->active()) {
+          const auto s = casting->sample(particles);
+          values = {s.mould_fill_fraction, s.mould_fill_level, s.hopper_mass, s.front_y, s.wall_penetration,
+                    static_cast<double>(s.leaked)};
+        }
+        if (fibres) {
+          values.push_back(r.fibre_length_error);
+          values.push_back(r.fibre_solves);
+        }
+        return values;
+      };
   }
-  RunFolderWriter<D> writer(dir, progress, extra_names, extra);
+  RunFolderWriter<D> writer(dir, setup.settings.domain, progress, extra_names, extra);
   try {
     simulation.run(writer);
   } catch (const InstabilityError& error) {

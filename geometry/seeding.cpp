@@ -193,6 +193,7 @@ ParticleSet<D> seed_particles(const SeedingInput<D>& input) {
     particles.wall_index[k] = boundary[k].wall;
   }
   particles.finalise();
+  seed_fibres(particles, input.fibres, r0, input.density);
   return particles;
 }
 

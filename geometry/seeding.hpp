@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "geometry/fibre_seeding.hpp"
 #include "geometry/shapes.hpp"
 #include "sim/particles.hpp"
 
@@ -21,6 +22,7 @@ struct SeedingInput {
   Casting2D casting;
   double extrusion_length = 0.0;
   Vec<D> lattice_origin = Vec<D>::Zero();  // fluid lattice points are origin + (i + 1/2) r0
+  FibreSeeding fibres;                     // none unless fibres.wanted()
 };
 
 // Number of boundary layers that fill a kernel support of radius `support`.

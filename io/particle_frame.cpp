@@ -37,6 +37,11 @@ ParticleFrame make_particle_frame(const ParticleSet<D>& particles, double time, 
     }
   }
   frame.arrays = {velocity, pressure, shear, viscosity, kind, surface};
+  if (!particles.fibres.empty()) {
+    PointArray fibre{"fibre_id", 1, std::vector<double>(n, -1.0)};
+    for (int i = 0; i < nf; ++i) fibre.values[i] = particles.fibre_id[i];
+    frame.arrays.push_back(fibre);
+  }
   return frame;
 }
 

@@ -191,6 +191,34 @@ json cross_section(const json& s) {
   return p;
 }
 
+// Fibres must be resolvable: thinner than a particle, longer than the kernel support (so the two
+// ends of a fibre are never neighbours of each other, paper section 3), shorter than any mould.
+void check_fibres(const std::string& source, const json& s, int d, double r0, double support) {
+  const json& f = s["fibres"];
+  if (f["count"].get<int>() == 0 && f["volume_fraction"].get<double>() == 0.0) return;
+  const double length = f["length"], diameter = f["diameter"];
+  if (diameter > r0)
+    fail(source, "fibres.diameter", "value " + show(f["diameter"]) + " m is larger than the particle spacing r0 = " + show(r0) +
+                                        " m: a fibre end would be wider than the particle that carries it");
+  if (length <= support)
+    fail(source, "fibres.length", "value " + show(f["length"]) + " m is not longer than the kernel support 2h = " +
+                                      show(support) + " m: the two ends of a fibre would be neighbours (refine r0 or lower kernel.h_over_r0)");
+  const auto lo = s["domain"]["min"], hi = s["domain"]["max"];
+  for (int k = 0; k < d; ++k)
+    if (s["domain"]["periodic"][k].get<bool>() && 2.0 * length >= hi[k].get<double>() - lo[k].get<double>())
+      fail(source, "fibres.length", "value " + show(f["length"]) + " m is not shorter than half the periodic length " +
+                                        show(hi[k].get<double>() - lo[k].get<double>()) + " m of axis " + std::to_string(k));
+  for (std::size_t i = 0; i < s["moulds"].size(); ++i) {
+    const auto size = s["moulds"][i]["size"];
+    double smallest = 1e300;
+    for (int k = 0; k < d; ++k)
+      if (!(d == 3 && k == 1)) smallest = std::min(smallest, size[k].get<double>());
+    if (length >= smallest)
+      fail(source, "fibres.length", "value " + show(f["length"]) + " m is longer than moulds." + std::to_string(i) +
+                                        " (" + show(size) + " m): the fibres would not fit in it");
+  }
+}
+
 void check_shapes(const std::string& source, const json& s, double r0, double support, const std::vector<double>& lo,
                   const std::vector<double>& hi);
 
@@ -306,6 +334,7 @@ void finish(const std::string& source, json& s, int d) {
     }
   }
   check_casting(source, s, d, r0, support, lo, hi);
+  check_fibres(source, s, d, r0, support);
   for (const char* list : {"walls", "moulds", "hoppers", "cutouts", "polygons"})
     for (std::size_t i = 0; i < s[list].size(); ++i) {
       const json& w = s[list][i];
@@ -511,6 +540,13 @@ SceneSetup<D> make_setup(const Scene& scene) {
     c.max_speed = 10.0 * (std::sqrt(2.0 * c.gravity.norm() * diagonal) + fastest);
     if (c.max_speed == 0.0) c.max_speed = std::numeric_limits<double>::infinity();
   }
+  const auto& fibres = s["fibres"];
+  c.fibre_constraint = fibre_constraint_from_name(fibres["constraint"]);
+  c.fibre_tolerance = fibres["tolerance"];
+  c.penalty_iterations = fibres["penalty_iterations"];
+  setup.seeding.fibres = {fibres["count"].get<int>(), fibres["volume_fraction"].get<double>(), fibres["length"].get<double>(),
+                          fibres["diameter"].get<double>(), fibres["density"].get<double>(),
+                          fibres["seed"].get<std::uint64_t>()};
   c.end_time = s["time"]["end"];
   c.rest_speed = s["time"]["rest_speed"];
   c.rest_duration = s["time"]["rest_duration"];

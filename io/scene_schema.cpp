@@ -194,6 +194,17 @@ std::vector<KeySpec> build() {
              "A fluid particle faster than this ends the run as unstable (exit 3); 0 = 10 x (sqrt(2 |g| L) + the fastest initial or wall speed), L the domain diagonal.",
              0.0),
 
+      number("fibres.volume_fraction", 0.0, "-", "Steel fibres as a fraction of the mix volume (area in 2D, a fibre counting as the strip L d); the paper uses 0.025. 0 = no fibres (unless fibres.count is set); otherwise in (0, 0.2].", 0.0, 0.2),
+      integer("fibres.count", 0, 0, 10000000, "Number of fibres, given directly (the paper exaggerated it to show the method); overrides fibres.volume_fraction. 0 = from the volume fraction."),
+      positive("fibres.length", 0.03, "m", "Fibre length L0; must exceed the kernel support 2h (the two ends must never be neighbours) and fit the moulds."),
+      positive("fibres.diameter", 5e-4, "m", "Fibre diameter; at most r0."),
+      positive("fibres.density", 7850.0, "kg/m^3", "Fibre density (steel); each end particle carries half the fibre's mass."),
+      choice("fibres.constraint", "projection", {"projection", "penalty"},
+             "How the length is held: projection (exact, positions and velocities, no extra solve) or penalty (the paper: penalty forces in the predictor and eqs. 5-11 solved again until every fibre is within fibres.tolerance)."),
+      positive("fibres.tolerance", 1e-5, "-", "Largest relative length error |L - L0| / L0 a fibre may have after a step.", 1e-2),
+      integer("fibres.penalty_iterations", 200, 1, 100000, "Most re-solves of one step with the penalty constraint; beyond it the run stops as unstable."),
+      integer("fibres.seed", 1, 0, 2147483647, "Seed of the random fibre positions and directions (the same seed gives the same fibres)."),
+
       boolean("shifting.enabled", true, "Fickian particle shifting (Lind et al. 2012), off in unyielded plugs. Without it ISPH particles cluster in shear flow until the run blows up (Poiseuille: 3-5 s)."),
       positive("shifting.coefficient", 2.0, "-", "A in D = A h |u| dt.", 100.0),
       positive("shifting.max_fraction", 0.2, "-", "Largest shift per step as a fraction of r0.", 1.0),

@@ -10,7 +10,10 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkCellData.h>
+#include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include "io/atomic_file.hpp"
@@ -63,19 +66,72 @@ void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& e
   write_text_atomically(path, out.str());
 }
 
-ParticleSeries::ParticleSeries(std::filesystem::path directory, std::string stem)
-    : directory_(std::move(directory)), stem_(std::move(stem)) {
+void write_vtp(const std::filesystem::path& path, const FibreFrame& frame) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(2 * frame.fibres);
+  for (int i = 0; i < 2 * frame.fibres; ++i) points->SetPoint(i, frame.ends[3 * i], frame.ends[3 * i + 1], frame.ends[3 * i + 2]);
+  vtkNew<vtkCellArray> lines;
+  lines->AllocateExact(frame.fibres, 2 * frame.fibres);
+  for (vtkIdType f = 0; f < frame.fibres; ++f) {
+    const vtkIdType ends[2] = {2 * f, 2 * f + 1};
+    lines->InsertNextCell(2, ends);
+  }
+  vtkNew<vtkPolyData> fibres;
+  fibres->SetPoints(points);
+  fibres->SetLines(lines);
+  for (const auto& array : frame.cell_arrays) {
+    vtkNew<vtkDoubleArray> data;
+    data->SetName(array.name.c_str());
+    data->SetNumberOfComponents(array.components);
+    data->SetNumberOfTuples(frame.fibres);
+    std::copy(array.values.begin(), array.values.end(), data->GetPointer(0));
+    if (array.name == "angle" && array.components == 2) {
+      data->SetComponentName(0, "polar");
+      data->SetComponentName(1, "azimuth");
+    }
+    fibres->GetCellData()->AddArray(data);
+  }
+  if (frame.find("direction")) fibres->GetCellData()->SetActiveVectors("direction");
+  if (frame.find("angle")) fibres->GetCellData()->SetActiveScalars("angle");
+  write_atomically(path, [&](const std::filesystem::path& temporary) {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(temporary.c_str());
+    writer->SetInputData(fibres);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetCompressorTypeToZLib();
+    if (writer->Write() != 1) throw std::runtime_error("VTK writer failed");
+  });
+}
+
+PvdSeries::PvdSeries(std::filesystem::path directory, std::string stem, std::string extension)
+    : directory_(std::move(directory)), stem_(std::move(stem)), extension_(std::move(extension)) {
   std::filesystem::create_directories(directory_ / stem_);
 }
 
-void ParticleSeries::add(const ParticleFrame& frame) {
+std::string PvdSeries::next_file() const {
   char name[64];
-  std::snprintf(name, sizeof name, "%s_%06zu.vtu", stem_.c_str(), entries_.size());
-  const std::string relative = stem_ + "/" + name;
-  write_vtu(directory_ / relative, frame);
+  std::snprintf(name, sizeof name, "%s_%06zu.%s", stem_.c_str(), entries_.size(), extension_.c_str());
+  return stem_ + "/" + name;
+}
+
+void PvdSeries::record(double time, const std::string& relative) {
   // A later frame at the same time (the last good state of an unstable run) replaces nothing.
-  entries_.push_back({frame.time, relative});
+  entries_.push_back({time, relative});
   write_pvd(pvd_path(), entries_);
+}
+
+void ParticleSeries::add(const ParticleFrame& frame) {
+  const std::string relative = next_file();
+  write_vtu(directory_ / relative, frame);
+  record(frame.time, relative);
+}
+
+void FibreSeries::add(const FibreFrame& frame) {
+  const std::string relative = next_file();
+  write_vtp(directory_ / relative, frame);
+  record(frame.time, relative);
 }
 
 }  // namespace fibresph::io

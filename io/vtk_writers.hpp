@@ -6,12 +6,16 @@
 #include <string>
 #include <vector>
 
+#include "io/fibre_frame.hpp"
 #include "io/particle_frame.hpp"
 
 namespace fibresph::io {
 
 // Writes frame as an unstructured grid of vertex cells (ParaView shows points with any filter).
 void write_vtu(const std::filesystem::path& path, const ParticleFrame& frame);
+
+// Writes fibres as a polydata of line cells (one per fibre) with their cell arrays.
+void write_vtp(const std::filesystem::path& path, const FibreFrame& frame);
 
 struct PvdEntry {
   double time;
@@ -20,18 +24,35 @@ struct PvdEntry {
 
 void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& entries);
 
-// A time series: frames named <stem>_<index>.vtu in a subfolder <stem>/ next to <stem>.pvd.
-class ParticleSeries {
+// A time series: frames named <stem>_<index>.<extension> in a subfolder <stem>/ next to
+// <stem>.pvd, the .pvd rewritten after every frame.
+class PvdSeries {
  public:
-  ParticleSeries(std::filesystem::path directory, std::string stem);
-  void add(const ParticleFrame& frame);
+  PvdSeries(std::filesystem::path directory, std::string stem, std::string extension);
   const std::vector<PvdEntry>& entries() const { return entries_; }
   std::filesystem::path pvd_path() const { return directory_ / (stem_ + ".pvd"); }
 
- private:
+ protected:
+  // Path of the next frame's file, relative to the .pvd's folder.
+  std::string next_file() const;
+  void record(double time, const std::string& relative);
   std::filesystem::path directory_;
-  std::string stem_;
+
+ private:
+  std::string stem_, extension_;
   std::vector<PvdEntry> entries_;
+};
+
+class ParticleSeries : public PvdSeries {
+ public:
+  ParticleSeries(std::filesystem::path directory, std::string stem) : PvdSeries(std::move(directory), std::move(stem), "vtu") {}
+  void add(const ParticleFrame& frame);
+};
+
+class FibreSeries : public PvdSeries {
+ public:
+  FibreSeries(std::filesystem::path directory, std::string stem) : PvdSeries(std::move(directory), std::move(stem), "vtp") {}
+  void add(const FibreFrame& frame);
 };
 
 }  // namespace fibresph::io

@@ -46,6 +46,16 @@ void check_step(const ParticleSet<D>& particles, const SimulationSettings<D>& se
            << report.viscous.iterations << " iterations";
     throw InstabilityError(step, time, "viscous solve failed", {}, detail.str());
   }
+  if (!particles.fibres.empty() && !(report.fibre_length_error <= settings.fibre_tolerance)) {
+    std::vector<int> ids;
+    for (const auto& fibre : particles.fibres)
+      if (fibre_length_error(particles, settings.domain, fibre) > settings.fibre_tolerance && ids.size() < shown) ids.push_back(fibre.first);
+    std::ostringstream detail;
+    detail << "|L - L0| / L0 = " << report.fibre_length_error << " after the " << to_string(settings.fibre_constraint)
+           << " constraint (" << report.fibre_solves << " extra solves), above fibres.tolerance = "
+           << settings.fibre_tolerance;
+    throw InstabilityError(step, time, "fibre length error", ids, detail.str());
+  }
   std::vector<int> bad_value, outside, runaway;
   std::string first_quantity;
   for (int a = 0; a < particles.fluid_count; ++a) {

@@ -21,6 +21,12 @@ void ParticleSet<D>::finalise() {
   effective_viscosity = Eigen::VectorXd::Zero(fluid_count);
   free_surface.assign(fluid_count, 0);
   pressure_gradient = VecArray<D>::Zero(D, fluid_count);
+  if (!fibres.empty()) {
+    fibre_force = VecArray<D>::Zero(D, fluid_count);
+    fibre_id.assign(fluid_count, -1);
+    for (std::size_t f = 0; f < fibres.size(); ++f)
+      fibre_id[fibres[f].first] = fibre_id[fibres[f].second] = static_cast<int>(f);
+  }
 }
 
 template <int D>

@@ -15,6 +15,12 @@ enum class ParticleKind : std::uint8_t { fluid = 0, wall = 1, dummy = 2, fibre =
 
 const char* to_string(ParticleKind kind);
 
+// A steel fibre: two fluid-block particles (kind fibre) held a fibre length apart (sim/fibres.hpp).
+struct FibrePair {
+  int first = -1, second = -1;
+  double length = 0.0;  // L0 [m]
+};
+
 template <int D>
 struct ParticleSet {
   // Every particle.
@@ -35,6 +41,12 @@ struct ParticleSet {
   VecArray<D> wall_normal;      // unit normal of the wall surface, pointing into the fluid
   Eigen::VectorXd wall_depth;   // distance of the particle behind the wall surface
   std::vector<int> wall_index;  // which wall of the scene the particle belongs to
+
+  // Fibres (empty in a scene without them): the pairs, each particle's fibre (-1 for none, sized
+  // fluid_count when there are fibres) and the penalty forces of the paper's constraint.
+  std::vector<FibrePair> fibres;
+  std::vector<int> fibre_id;
+  VecArray<D> fibre_force;
 
   int fluid_count = 0;
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/domain.hpp"
+#include "sim/fibres.hpp"
 #include "sim/kernel.hpp"
 #include "sim/rheology.hpp"
 #include "sim/vec.hpp"
@@ -78,6 +79,11 @@ struct SimulationSettings {
   bool shifting = true;  // without it a sheared ISPH lattice clusters and blows up (docs/validation.md)
   double shifting_coefficient = 2.0;  // A in D = A h |u| dt (Lind et al. 2012)
   double shifting_max = 0.2;          // cap on |dr| as a fraction of r0
+
+  // Fibres (sim/fibres.hpp): how their length is held, and to what relative tolerance.
+  FibreConstraint fibre_constraint = FibreConstraint::projection;
+  double fibre_tolerance = 1e-5;     // |L - L0| / L0
+  int penalty_iterations = 200;      // most re-solves of one step with the penalty constraint
 
   double end_time = 1.0;
   // The run ends early once the fluid's rms speed stays below rest_speed for rest_duration

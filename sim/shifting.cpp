@@ -16,6 +16,8 @@ void shift_particles(ParticleSet<D>& particles, NeighbourList<D>& neighbours,
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     if (settings.rheology.unyielded(particles.shear_rate[a])) continue;
+    // Fibre ends are material points of a rigid body: shifting would move them through the mix.
+    if (!particles.fibre_id.empty() && particles.fibre_id[a] >= 0) continue;
     Vec<D> grad_c = Vec<D>::Zero();
     for (int p = neighbours.begin(a); p < neighbours.end(a); ++p)
       grad_c += volume[neighbours.neighbour(p)] * neighbours.grad_w(p);

@@ -31,6 +31,8 @@ void Simulation<D>::fill_record(const StepReport& report) {
   record_.ppe_residual = report.pressure.residual;
   record_.viscous_iterations = report.viscous.iterations;
   record_.free_surface_count = report.free_surface_count;
+  record_.fibre_length_error = report.fibre_length_error;
+  record_.fibre_solves = report.fibre_solves;
   record_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
 }
 

@@ -20,6 +20,8 @@ struct StepRecord {
   double ppe_residual = 0.0;
   int viscous_iterations = 0;
   int free_surface_count = 0;
+  double fibre_length_error = 0.0;  // largest |L - L0| / L0 after the step
+  int fibre_solves = 0;             // extra solves of the step for the penalty constraint
   double wall_seconds = 0.0;
 };
 

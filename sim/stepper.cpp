@@ -75,18 +75,48 @@ StepReport Stepper<D>::step(double max_dt) {
   const double dt = std::min(report.limits.dt, max_dt);
   report.dt = dt;
 
+  const bool fibres = !particles_.fibres.empty();
+  if (fibres && settings_.fibre_constraint == FibreConstraint::penalty) {
+    // The paper's loop: solve the step, and while a fibre is off by more than the tolerance, add
+    // penalty forces along it in the predictor and solve the whole step again from the same state.
+    const VecArray<D> position = particles_.position, velocity = particles_.velocity;
+    const Eigen::VectorXd pressure = particles_.pressure;
+    particles_.fibre_force.setZero();
+    start_penalty(particles_, settings_.domain, penalty_);
+    for (int attempt = 0;; ++attempt) {
+      project_and_move(dt, report);
+      if (attempt == settings_.penalty_iterations ||
+          update_penalty_forces(particles_, settings_.domain, penalty_, settings_.fibre_tolerance, dt) == 0)
+        break;
+      ++report.fibre_solves;
+      particles_.position = position;
+      particles_.velocity = velocity;
+      particles_.pressure = pressure;
+      if (!settings_.rheology.is_newtonian() || settings_.shifting) update_rheology();
+    }
+  } else {
+    project_and_move(dt, report);
+  }
+  if (settings_.shifting) shift_particles(particles_, neighbours_, settings_, kernel_, volume_, gradient_, dt);
+  if (fibres) {
+    if (settings_.fibre_constraint == FibreConstraint::projection) project_fibres(particles_, settings_.domain);
+    report.fibre_length_error = max_fibre_length_error(particles_, settings_.domain);
+  }
+  return report;
+}
+
+template <int D>
+void Stepper<D>::project_and_move(double dt, StepReport& report) {
+  const int n = particles_.fluid_count;
   report.viscous = viscous_.predict(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_, gradient_);
   report.pressure = pressure_.solve(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_,
                                     settings_.incremental_pressure);
   pressure_.correct(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_);
-
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     particles_.position.col(a) += dt * particles_.velocity.col(a);
     settings_.domain.wrap(particles_.position.col(a));
   }
-  if (settings_.shifting) shift_particles(particles_, neighbours_, settings_, kernel_, volume_, gradient_, dt);
-  return report;
 }
 
 template <int D>

@@ -21,6 +21,8 @@ struct StepReport {
   PressureReport pressure;
   ViscousReport viscous;
   int free_surface_count = 0;
+  int fibre_solves = 0;          // extra solves of eqs. 5-11 for the penalty constraint
+  double fibre_length_error = 0; // largest |L - L0| / L0 after the constraint
 };
 
 template <int D>
@@ -48,6 +50,8 @@ class Stepper {
   // moves nothing), so that the incremental scheme starts from a balanced predictor.
   void initialise_pressure();
   void update_rheology();  // shear rate and effective viscosity from the current velocity
+  // Eqs. 5, 6, 9, 10 and 11: predictor, PPE, corrector, position update.
+  void project_and_move(double dt, StepReport& report);
 
   const SimulationSettings<D>& settings_;
   ParticleSet<D>& particles_;
@@ -62,6 +66,7 @@ class Stepper {
   VecArray<D> u_star_;
   int free_surface_count_ = 0;
   bool pressure_initialised_ = false;
+  std::vector<PenaltyIterate<D>> penalty_;  // the penalty constraint's per-fibre iteration
 };
 
 }  // namespace fibresph

@@ -39,8 +39,10 @@ class ViscousPredictor {
  private:
   // g, and -grad p_n / rho in the incremental pressure scheme.
   Vec<D> body_acceleration(const ParticleSet<D>& particles, int a) const {
-    if (!settings_.incremental_pressure) return settings_.gravity;
-    return settings_.gravity - particles.pressure_gradient.col(a) / particles.density[a];
+    Vec<D> acceleration = settings_.gravity;
+    if (settings_.incremental_pressure) acceleration -= particles.pressure_gradient.col(a) / particles.density[a];
+    if (particles.fibre_force.cols() > 0) acceleration += particles.fibre_force.col(a) / particles.mass[a];
+    return acceleration;
   }
   double pair_coefficient(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours, int a,
                           int p, int b) const;

@@ -39,7 +39,9 @@ TEST(Casting2D, MixStartsClearOfEveryWallAndFillsTheMould) {
   std::vector<int> count(built.walls.size(), 0);
   for (std::size_t k = 0; k < built.boundary_wall.size(); ++k) {
     ++count[built.boundary_wall[k]];
-    if (k > 0) EXPECT_GE(built.boundary_wall[k], built.boundary_wall[k - 1]);
+    if (k > 0) {
+      EXPECT_GE(built.boundary_wall[k], built.boundary_wall[k - 1]);
+    }
   }
   for (std::size_t w = 0; w < count.size(); ++w) EXPECT_GT(count[w], 0) << built.walls[w].name;
   // The cut-out's wall layer follows the circle: 2 pi (R - r0/2) / r0 particles.

@@ -1,0 +1,102 @@
+#include "sim/fibres.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace fibresph {
+
+FibreConstraint fibre_constraint_from_name(const std::string& name) {
+  if (name == "projection") return FibreConstraint::projection;
+  if (name == "penalty") return FibreConstraint::penalty;
+  throw std::invalid_argument("unknown fibre constraint '" + name + "' (projection, penalty)");
+}
+
+const char* to_string(FibreConstraint constraint) {
+  return constraint == FibreConstraint::projection ? "projection" : "penalty";
+}
+
+template <int D>
+double fibre_length_error(const ParticleSet<D>& particles, const Domain<D>& domain, const FibrePair& fibre) {
+  const double length = fibre_bond(particles, domain, fibre).norm();
+  return std::abs(length - fibre.length) / fibre.length;
+}
+
+template <int D>
+double max_fibre_length_error(const ParticleSet<D>& particles, const Domain<D>& domain) {
+  double worst = 0.0;
+  for (const auto& fibre : particles.fibres) worst = std::max(worst, fibre_length_error(particles, domain, fibre));
+  return worst;
+}
+
+template <int D>
+void project_fibres(ParticleSet<D>& particles, const Domain<D>& domain) {
+  const int count = static_cast<int>(particles.fibres.size());
+#pragma omp parallel for schedule(static)
+  for (int f = 0; f < count; ++f) {
+    const FibrePair& fibre = particles.fibres[f];
+    const int i = fibre.first, j = fibre.second;
+    const double mi = particles.mass[i], mj = particles.mass[j], total = mi + mj;
+    const Vec<D> bond = fibre_bond(particles, domain, fibre);
+    const double length = bond.norm();
+    if (length == 0.0) continue;  // cannot happen for a seeded fibre; leave it to the guards
+    const Vec<D> e = bond / length;
+    // Positions: about the centre of mass, along the current direction (a central correction).
+    const Vec<D> centre = particles.position.col(i) + (mj / total) * bond;
+    particles.position.col(i) = centre - (mj / total) * fibre.length * e;
+    particles.position.col(j) = centre + (mi / total) * fibre.length * e;
+    domain.wrap(particles.position.col(i));
+    domain.wrap(particles.position.col(j));
+    // Velocities: no stretching rate, the impulse along e, equal and opposite.
+    const double stretching = (particles.velocity.col(j) - particles.velocity.col(i)).dot(e);
+    particles.velocity.col(i) += (mj / total) * stretching * e;
+    particles.velocity.col(j) -= (mi / total) * stretching * e;
+  }
+}
+
+template <int D>
+void start_penalty(const ParticleSet<D>& particles, const Domain<D>& domain, std::vector<PenaltyIterate<D>>& iterates) {
+  iterates.assign(particles.fibres.size(), PenaltyIterate<D>{});
+  for (std::size_t f = 0; f < particles.fibres.size(); ++f)
+    iterates[f].axis = fibre_direction(particles, domain, particles.fibres[f]);
+}
+
+template <int D>
+int update_penalty_forces(ParticleSet<D>& particles, const Domain<D>& domain, std::vector<PenaltyIterate<D>>& iterates,
+                          double tolerance, double dt) {
+  int off = 0;
+  for (std::size_t f = 0; f < particles.fibres.size(); ++f) {
+    const FibrePair& fibre = particles.fibres[f];
+    const int i = fibre.first, j = fibre.second;
+    auto& it = iterates[f];
+    const double error = (fibre_bond(particles, domain, fibre).norm() - fibre.length) / fibre.length;
+    if (std::abs(error) <= tolerance) continue;
+    ++off;
+    double next;
+    if (!it.tried || error == it.previous_error) {
+      const double reduced = 1.0 / (1.0 / particles.mass[i] + 1.0 / particles.mass[j]);
+      next = it.force - error * fibre.length * reduced / (dt * dt);
+    } else {
+      next = it.force - error * (it.force - it.previous_force) / (error - it.previous_error);
+    }
+    it.previous_force = it.force;
+    it.previous_error = error;
+    it.force = next;
+    it.tried = true;
+    particles.fibre_force.col(j) = it.force * it.axis;
+    particles.fibre_force.col(i) = -it.force * it.axis;
+  }
+  return off;
+}
+
+template double fibre_length_error<2>(const ParticleSet<2>&, const Domain<2>&, const FibrePair&);
+template double fibre_length_error<3>(const ParticleSet<3>&, const Domain<3>&, const FibrePair&);
+template double max_fibre_length_error<2>(const ParticleSet<2>&, const Domain<2>&);
+template double max_fibre_length_error<3>(const ParticleSet<3>&, const Domain<3>&);
+template void project_fibres<2>(ParticleSet<2>&, const Domain<2>&);
+template void project_fibres<3>(ParticleSet<3>&, const Domain<3>&);
+template void start_penalty<2>(const ParticleSet<2>&, const Domain<2>&, std::vector<PenaltyIterate<2>>&);
+template void start_penalty<3>(const ParticleSet<3>&, const Domain<3>&, std::vector<PenaltyIterate<3>>&);
+template int update_penalty_forces<2>(ParticleSet<2>&, const Domain<2>&, std::vector<PenaltyIterate<2>>&, double, double);
+template int update_penalty_forces<3>(ParticleSet<3>&, const Domain<3>&, std::vector<PenaltyIterate<3>>&, double, double);
+
+}  // namespace fibresph
