@@ -122,7 +122,7 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
         if (casting->active()) {
           const auto s = casting->sample(particles);
           values = {s.mould_fill_fraction, s.mould_fill_level, s.hopper_mass, s.front_y, s.wall_penetration,
-                    static_cast<double>(s.leaked)};
+                    static_cast<double>(s.leaked), static_cast<double>(s.fibres_crossing_walls)};
         }
         if (fibres) {
           values.push_back(r.fibre_length_error);

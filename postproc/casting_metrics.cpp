@@ -44,7 +44,8 @@ bool CastingMetrics::inside_walls(const Vec<2>& x) const {
 }
 
 std::vector<std::string> CastingMetrics::columns() {
-  return {"mould_fill_fraction", "mould_fill_level", "hopper_mass", "front_y", "wall_penetration", "leaked_particles"};
+  return {"mould_fill_fraction", "mould_fill_level", "hopper_mass", "front_y", "wall_penetration", "leaked_particles",
+          "fibres_crossing_walls"};
 }
 
 template <int D>
@@ -75,6 +76,20 @@ CastingSample CastingMetrics::sample(const ParticleSet<D>& q) const {
       out.wall_penetration = std::max(out.wall_penetration, depth);
     }
     if (outside || depth > 0.5 * r0_) ++out.leaked;
+  }
+  // A fibre is a rigid segment between its ends: with both ends in the mix it may still cut a
+  // corner of a wall or the cut-out. Points every r0 / 4 along it (in the cross-section).
+  for (const auto& fibre : q.fibres) {
+    const Vec<2> a(q.position(0, fibre.first), q.position(D - 1, fibre.first));
+    const Vec<2> b(q.position(0, fibre.second), q.position(D - 1, fibre.second));
+    const int samples = std::max(2, static_cast<int>(std::ceil(4.0 * (b - a).norm() / r0_)));
+    for (int s = 1; s < samples; ++s) {
+      const Vec<2> x = a + (static_cast<double>(s) / samples) * (b - a);
+      if (inside_walls(x) && geometry::distance_to_boundary(surface_, x) > 0.5 * r0_) {
+        ++out.fibres_crossing_walls;
+        break;
+      }
+    }
   }
   out.mould_fill_fraction = cavity_area_ > 0.0 ? in_mould / cavity_area_ : 0.0;
   out.mould_fill_level = cavity_width_ > 0.0 ? in_mould / cavity_width_ : 0.0;

@@ -18,6 +18,7 @@ struct CastingSample {
   double front_y = 0.0;              // height of the lowest mix particle [m]
   double wall_penetration = 0.0;     // deepest a mix particle is inside a wall's surface [m]
   int leaked = 0;                    // mix particles deeper than r0 / 2 inside a wall, or outside the domain
+  int fibres_crossing_walls = 0;     // fibres with a point deeper than r0 / 2 inside a wall
 };
 
 class CastingMetrics {

@@ -55,6 +55,7 @@ TEST_P(CastingFill, LosesNoParticleAndFillsTheMould) {
     ASSERT_EQ(s.leaked, 0) << "t = " << t;
     ASSERT_EQ(sim.particles().fluid_count, fluid);
     ASSERT_LE(max_fibre_length_error(sim.particles(), sim.settings().domain), 1e-5) << "t = " << t;
+    ASSERT_EQ(s.fibres_crossing_walls, 0) << "t = " << t;
   }
   RecordProperty("wall_penetration_r0", testing::scientific(penetration / 0.01));
   EXPECT_EQ(sim.particles().mass.head(fluid).sum(), mass);  // exactly: particles carry fixed masses
