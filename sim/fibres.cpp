@@ -29,27 +29,30 @@ double max_fibre_length_error(const ParticleSet<D>& particles, const Domain<D>& 
 }
 
 template <int D>
-void project_fibres(ParticleSet<D>& particles, const Domain<D>& domain) {
+void project_fibres(ParticleSet<D>& particles, const Domain<D>& domain, const std::vector<char>* held) {
   const int count = static_cast<int>(particles.fibres.size());
 #pragma omp parallel for schedule(static)
   for (int f = 0; f < count; ++f) {
     const FibrePair& fibre = particles.fibres[f];
     const int i = fibre.first, j = fibre.second;
-    const double mi = particles.mass[i], mj = particles.mass[j], total = mi + mj;
+    // Shares of the correction: mass-weighted (about the centre of mass), or all on the free end.
+    double share_i = particles.mass[j] / (particles.mass[i] + particles.mass[j]);
+    if (held && (*held)[i] != (*held)[j]) share_i = (*held)[i] ? 0.0 : 1.0;
+    const double share_j = 1.0 - share_i;
     const Vec<D> bond = fibre_bond(particles, domain, fibre);
     const double length = bond.norm();
     if (length == 0.0) continue;  // cannot happen for a seeded fibre; leave it to the guards
     const Vec<D> e = bond / length;
-    // Positions: about the centre of mass, along the current direction (a central correction).
-    const Vec<D> centre = particles.position.col(i) + (mj / total) * bond;
-    particles.position.col(i) = centre - (mj / total) * fibre.length * e;
-    particles.position.col(j) = centre + (mi / total) * fibre.length * e;
+    // Positions: along the current direction (a central correction).
+    const double stretch = length - fibre.length;
+    particles.position.col(i) += share_i * stretch * e;
+    particles.position.col(j) -= share_j * stretch * e;
     domain.wrap(particles.position.col(i));
     domain.wrap(particles.position.col(j));
-    // Velocities: no stretching rate, the impulse along e, equal and opposite.
+    // Velocities: no stretching rate, the impulse along e.
     const double stretching = (particles.velocity.col(j) - particles.velocity.col(i)).dot(e);
-    particles.velocity.col(i) += (mj / total) * stretching * e;
-    particles.velocity.col(j) -= (mi / total) * stretching * e;
+    particles.velocity.col(i) += share_i * stretching * e;
+    particles.velocity.col(j) -= share_j * stretching * e;
   }
 }
 
@@ -92,8 +95,8 @@ template double fibre_length_error<2>(const ParticleSet<2>&, const Domain<2>&, c
 template double fibre_length_error<3>(const ParticleSet<3>&, const Domain<3>&, const FibrePair&);
 template double max_fibre_length_error<2>(const ParticleSet<2>&, const Domain<2>&);
 template double max_fibre_length_error<3>(const ParticleSet<3>&, const Domain<3>&);
-template void project_fibres<2>(ParticleSet<2>&, const Domain<2>&);
-template void project_fibres<3>(ParticleSet<3>&, const Domain<3>&);
+template void project_fibres<2>(ParticleSet<2>&, const Domain<2>&, const std::vector<char>*);
+template void project_fibres<3>(ParticleSet<3>&, const Domain<3>&, const std::vector<char>*);
 template void start_penalty<2>(const ParticleSet<2>&, const Domain<2>&, std::vector<PenaltyIterate<2>>&);
 template void start_penalty<3>(const ParticleSet<3>&, const Domain<3>&, std::vector<PenaltyIterate<3>>&);
 template int update_penalty_forces<2>(ParticleSet<2>&, const Domain<2>&, std::vector<PenaltyIterate<2>>&, double, double);

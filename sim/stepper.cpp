@@ -99,7 +99,10 @@ StepReport Stepper<D>::step(double max_dt) {
   }
   if (settings_.shifting) shift_particles(particles_, neighbours_, settings_, kernel_, volume_, gradient_, dt);
   if (fibres) {
-    if (settings_.fibre_constraint == FibreConstraint::projection) project_fibres(particles_, settings_.domain);
+    if (settings_.fibre_constraint == FibreConstraint::projection) {
+      walls_.mark_held(neighbours_, particles_.fibres, held_);
+      project_fibres(particles_, settings_.domain, &held_);
+    }
     report.fibre_length_error = max_fibre_length_error(particles_, settings_.domain);
   }
   return report;

@@ -67,6 +67,7 @@ class Stepper {
   int free_surface_count_ = 0;
   bool pressure_initialised_ = false;
   std::vector<PenaltyIterate<D>> penalty_;  // the penalty constraint's per-fibre iteration
+  std::vector<char> held_;                  // fibre ends pressed against a wall (projection)
 };
 
 }  // namespace fibresph

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "sim/neighbours.hpp"
 #include "sim/particles.hpp"
 #include "sim/settings.hpp"
 
@@ -70,6 +71,24 @@ class WallModel {
   // u_a - u_b for the ghost velocity of boundary particle b seen from fluid particle a.
   Vec<D> viscous_difference(int b, const Vec<D>& r_ab, int a, const Vec<D>& u_a) const {
     return ghost_matrix(b, r_ab, a, u_a) * (u_a - wall(b).velocity);
+  }
+
+  // Marks the fibre ends that sit closer to a wall surface than their rest distance r0 / 2 (from
+  // the step's neighbour list), for the fibre projection.
+  void mark_held(const NeighbourList<D>& neighbours, const std::vector<FibrePair>& fibres, std::vector<char>& held) const {
+    const int n = particles_.fluid_count;
+    held.assign(n, 0);
+    for (const auto& fibre : fibres)
+      for (int a : {fibre.first, fibre.second})
+        for (int p = neighbours.begin(a); p < neighbours.end(a) && !held[a]; ++p) {
+          const int b = neighbours.neighbour(p);
+          if (b < n) continue;
+          const int k = b - n;
+          const Vec<D> normal = particles_.wall_normal.col(k);
+          const Vec<D> r = particles_.position.col(a) - particles_.position.col(b);
+          held[a] = normal.dot(r) - particles_.wall_depth[k] < min_distance_ &&
+                    (r - normal.dot(r) * normal).norm() <= min_distance_;
+        }
   }
 
   // p_b - p_a for the ghost pressure of boundary particle b seen from fluid particle a.
