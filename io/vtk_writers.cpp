@@ -20,6 +20,22 @@
 
 namespace fibresph::io {
 
+namespace {
+// Binary, zlib-compressed, appended data, written under a temporary name and renamed.
+template <class Writer, class Data>
+void write_xml(const std::filesystem::path& path, Data& data) {
+  write_atomically(path, [&](const std::filesystem::path& temporary) {
+    vtkNew<Writer> writer;
+    writer->SetFileName(temporary.c_str());
+    writer->SetInputData(data);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetCompressorTypeToZLib();
+    if (writer->Write() != 1) throw std::runtime_error("VTK writer failed");
+  });
+}
+}  // namespace
+
 void write_vtu(const std::filesystem::path& path, const ParticleFrame& frame) {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -43,15 +59,7 @@ void write_vtu(const std::filesystem::path& path, const ParticleFrame& frame) {
   if (frame.find("velocity")) grid->GetPointData()->SetActiveVectors("velocity");
   if (frame.find("pressure")) grid->GetPointData()->SetActiveScalars("pressure");
 
-  write_atomically(path, [&](const std::filesystem::path& temporary) {
-    vtkNew<vtkXMLUnstructuredGridWriter> writer;
-    writer->SetFileName(temporary.c_str());
-    writer->SetInputData(grid);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    writer->SetCompressorTypeToZLib();
-    if (writer->Write() != 1) throw std::runtime_error("VTK writer failed");
-  });
+  write_xml<vtkXMLUnstructuredGridWriter>(path, grid);
 }
 
 void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& entries) {
@@ -94,15 +102,7 @@ void write_vtp(const std::filesystem::path& path, const FibreFrame& frame) {
   }
   if (frame.find("direction")) fibres->GetCellData()->SetActiveVectors("direction");
   if (frame.find("angle")) fibres->GetCellData()->SetActiveScalars("angle");
-  write_atomically(path, [&](const std::filesystem::path& temporary) {
-    vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(temporary.c_str());
-    writer->SetInputData(fibres);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    writer->SetCompressorTypeToZLib();
-    if (writer->Write() != 1) throw std::runtime_error("VTK writer failed");
-  });
+  write_xml<vtkXMLPolyDataWriter>(path, fibres);
 }
 
 PvdSeries::PvdSeries(std::filesystem::path directory, std::string stem, std::string extension)

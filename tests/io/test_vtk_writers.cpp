@@ -11,6 +11,9 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkCellData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include "geometry/seeding.hpp"
@@ -104,6 +107,58 @@ TEST(VtkWriters, InterruptedRunLeavesAValidCollection) {
     reader->Update();
     EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), particles.size()) << f;
   }
+  fs::remove_all(dir);
+}
+
+// fibres.pvd: a line cell per fibre between its ends, with direction, angle, length_error and
+// fibre_id; a fibre across a periodic boundary is written whole; particles.vtu gains fibre_id.
+TEST(FibreWriter, WritesLineCellsThatReadBack) {
+  ParticleSet<2> q;
+  q.position.resize(2, 4);
+  q.position << 0.10, 0.10 + 0.03 * 0.6, 0.99, 0.02, 0.20, 0.20 + 0.03 * 0.8, 0.50, 0.50;
+  q.velocity = VecArray<2>::Zero(2, 4);
+  q.mass = Eigen::VectorXd::Constant(4, 1.0);
+  q.density = Eigen::VectorXd::Constant(4, 1000.0);
+  q.pressure = Eigen::VectorXd::Zero(4);
+  q.kind.assign(4, ParticleKind::fibre);
+  q.fluid_count = 4;
+  q.fibres = {FibrePair{0, 1, 0.03}, FibrePair{2, 3, 0.03 * (1.0 + 1e-6)}};
+  q.finalise();
+  Domain<2> domain;
+  domain.lower << 0, 0;
+  domain.upper << 1, 1;
+  domain.periodic = {true, false};
+  const fs::path dir = fs::temp_directory_path() / "fibresph_fibre_writer";
+  fs::remove_all(dir);
+  FibreSeries series(dir, "fibres");
+  series.add(make_fibre_frame(q, domain, 0.5, 7));
+  ASSERT_TRUE(fs::exists(dir / "fibres.pvd"));
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((dir / "fibres" / "fibres_000000.vtp").c_str());
+  reader->Update();
+  vtkPolyData* fibres = reader->GetOutput();
+  ASSERT_EQ(fibres->GetNumberOfLines(), 2);
+  auto* direction = fibres->GetCellData()->GetArray("direction");
+  auto* angle = fibres->GetCellData()->GetArray("angle");
+  auto* error = fibres->GetCellData()->GetArray("length_error");
+  auto* id = fibres->GetCellData()->GetArray("fibre_id");
+  ASSERT_TRUE(direction && angle && error && id);
+  EXPECT_EQ(direction->GetNumberOfComponents(), 3);
+  EXPECT_NEAR(direction->GetComponent(0, 0), 0.6, 1e-12);
+  EXPECT_NEAR(direction->GetComponent(0, 1), 0.8, 1e-12);
+  EXPECT_NEAR(angle->GetComponent(0, 0), std::atan2(0.8, 0.6) * 180.0 / 3.14159265358979323846, 1e-9);
+  EXPECT_NEAR(error->GetComponent(0, 0), 0.0, 1e-12);
+  EXPECT_NEAR(error->GetComponent(1, 0), 1.0 / (1.0 + 1e-6) - 1.0, 1e-9);
+  EXPECT_EQ(id->GetComponent(1, 0), 1.0);
+  // The second fibre straddles x = 1 (periodic): its second end is written at 1.02, not 0.02.
+  double end[3];
+  fibres->GetPoint(3, end);
+  EXPECT_NEAR(end[0], 1.02, 1e-12);
+  EXPECT_NEAR(angle->GetComponent(1, 0), 0.0, 1e-9);
+  const auto frame = make_particle_frame(q, 0.5, 7);
+  const PointArray* fibre_id = frame.find("fibre_id");
+  ASSERT_NE(fibre_id, nullptr);
+  EXPECT_EQ(fibre_id->values[2], 1.0);
   fs::remove_all(dir);
 }
 
