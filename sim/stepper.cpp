@@ -79,8 +79,9 @@ StepReport Stepper<D>::step(double max_dt) {
   if (fibres && settings_.fibre_constraint == FibreConstraint::penalty) {
     // The paper's loop: solve the step, and while a fibre is off by more than the tolerance, add
     // penalty forces along it in the predictor and solve the whole step again from the same state.
-    const VecArray<D> position = particles_.position, velocity = particles_.velocity;
-    const Eigen::VectorXd pressure = particles_.pressure;
+    start_position_ = particles_.position;  // members: reused step after step, no allocation
+    start_velocity_ = particles_.velocity;
+    start_pressure_ = particles_.pressure;
     particles_.fibre_force.setZero();
     start_penalty(particles_, settings_.domain, penalty_);
     for (int attempt = 0;; ++attempt) {
@@ -89,9 +90,9 @@ StepReport Stepper<D>::step(double max_dt) {
           update_penalty_forces(particles_, settings_.domain, penalty_, settings_.fibre_tolerance, dt) == 0)
         break;
       ++report.fibre_solves;
-      particles_.position = position;
-      particles_.velocity = velocity;
-      particles_.pressure = pressure;
+      particles_.position = start_position_;
+      particles_.velocity = start_velocity_;
+      particles_.pressure = start_pressure_;
       if (!settings_.rheology.is_newtonian() || settings_.shifting) update_rheology();
     }
   } else {

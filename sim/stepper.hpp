@@ -68,6 +68,8 @@ class Stepper {
   bool pressure_initialised_ = false;
   std::vector<PenaltyIterate<D>> penalty_;  // the penalty constraint's per-fibre iteration
   std::vector<char> held_;                  // fibre ends pressed against a wall (projection)
+  VecArray<D> start_position_, start_velocity_;  // the state a penalty re-solve starts from
+  Eigen::VectorXd start_pressure_;
 };
 
 }  // namespace fibresph
