@@ -13,6 +13,7 @@
 #include "io/scene.hpp"
 #include "io/vtk_writers.hpp"
 #include "postproc/casting_metrics.hpp"
+#include "postproc/mesh_wall_metrics.hpp"
 #include "sim/simulation.hpp"
 
 namespace fibresph::app {
@@ -110,23 +111,38 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
     auto casting = std::make_shared<postproc::CastingMetrics>(
         setup.seeding.casting, setup.seeding.r0, setup.seeding.layers, Vec<2>(domain.lower[0], domain.lower[D - 1]),
         Vec<2>(domain.upper[0], domain.upper[D - 1]), D == 3 ? domain.upper[1] - domain.lower[1] : 1.0);
+    // Walls of the user's own shape (3D meshes) add their leak checks to the casting's, or have
+    // the same three columns of their own.
+    std::shared_ptr<postproc::MeshWallMetrics> meshes;
+    if constexpr (D == 3)
+      if (!setup.seeding.meshes.empty())
+        meshes = std::make_shared<postproc::MeshWallMetrics>(setup.seeding.meshes, setup.seeding.r0, domain.lower, domain.upper);
     const bool fibres = !simulation.particles().fibres.empty();
     if (casting->active()) extra_names = postproc::CastingMetrics::columns();
+    else if (meshes) extra_names = {"wall_penetration", "leaked_particles", "fibres_crossing_walls"};
     if (fibres) {
       extra_names.push_back("fibre_length_error");
       extra_names.push_back("fibre_extra_solves");
+      extra_names.push_back("fibre_wall_contacts");
     }
-    if (casting->active() || fibres)
-      extra = [casting, fibres](const ParticleSet<D>& particles, const StepRecord& r) {
+    if (casting->active() || meshes || fibres)
+      extra = [casting, meshes, fibres](const ParticleSet<D>& particles, const StepRecord& r) {
         std::vector<double> values;
+        postproc::WallLeakSample leaks;
+        if constexpr (D == 3)
+          if (meshes) leaks = meshes->sample(particles);
         if (casting->active()) {
           const auto s = casting->sample(particles);
-          values = {s.mould_fill_fraction, s.mould_fill_level, s.hopper_mass, s.front_y, s.wall_penetration,
-                    static_cast<double>(s.leaked), static_cast<double>(s.fibres_crossing_walls)};
+          values = {s.mould_fill_fraction, s.mould_fill_level, s.hopper_mass, s.front_y,
+                    std::max(s.wall_penetration, leaks.wall_penetration), static_cast<double>(s.leaked + leaks.leaked),
+                    static_cast<double>(s.fibres_crossing_walls + leaks.fibres_crossing_walls)};
+        } else if (meshes) {
+          values = {leaks.wall_penetration, static_cast<double>(leaks.leaked), static_cast<double>(leaks.fibres_crossing_walls)};
         }
         if (fibres) {
           values.push_back(r.fibre_length_error);
           values.push_back(r.fibre_solves);
+          values.push_back(r.fibre_wall_contacts);
         }
         return values;
       };

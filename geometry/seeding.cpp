@@ -4,6 +4,7 @@
 #include <string>
 
 #include "geometry/casting_2d.hpp"
+#include "geometry/wall_layers_3d.hpp"
 
 namespace fibresph::geometry {
 
@@ -163,6 +164,39 @@ ParticleSet<D> seed_particles(const SeedingInput<D>& input) {
           boundary.push_back({place(seed.position, row), normal, seed.depth, first + casting.boundary_wall[q]});
         }
       k = end;
+    }
+  }
+
+  if (!input.meshes.empty()) {
+    if constexpr (D == 2) {
+      throw std::invalid_argument("meshes are 3D walls; a 2D wall of your own shape is a polygon");
+    } else {
+      const int first = static_cast<int>(input.walls.size() + casting_walls(input.casting).size());
+      std::vector<Solid3D> solids;
+      Solid3D all;
+      for (const auto& m : input.meshes) {
+        solids.push_back(Solid3D::read(m.file, m.scale, m.translate));
+        try {
+          all.unite(solids.back());
+        } catch (const std::invalid_argument& error) {
+          throw std::invalid_argument("mesh '" + m.name + "': " + error.what());
+        }
+      }
+      std::size_t kept = 0;
+      for (std::size_t a = 0; a < fluid.size(); ++a) {
+        if (all.contains(fluid[a]) || all.distance(fluid[a]) < 0.5 * r0 * (1.0 - 1e-9)) continue;
+        fluid[kept] = fluid[a];
+        fluid_velocity[kept++] = fluid_velocity[a];
+      }
+      fluid.resize(kept);
+      fluid_velocity.resize(kept);
+      // A particle belongs to the first mesh whose solid holds it (where two meshes overlap, the
+      // union has no surface between them).
+      for (const auto& seed : seed_wall_layers_3d(all, r0, input.layers, input.lattice_origin, input.lattice_origin, input.domain_upper)) {
+        int owner = 0;
+        while (owner + 1 < static_cast<int>(solids.size()) && !solids[owner].contains(seed.position)) ++owner;
+        boundary.push_back({seed.position, seed.normal, seed.depth, first + owner});
+      }
     }
   }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Turns shapes into particles: fluid on a lattice, walls as a wall layer plus dummy layers that fill
 // the kernel support, each boundary particle with its wall normal and its depth behind the wall.
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -21,7 +22,11 @@ struct SeedingInput {
   // cross-section, extruded along y over extrusion_length from lattice_origin.
   Casting2D casting;
   double extrusion_length = 0.0;
+  // 3D only: solids bounded by closed triangle meshes (their walls come after the casting's).
+  // The fluid is clipped to the space outside them, at least r0 / 2 from their surfaces.
+  std::vector<MeshWall> meshes;
   Vec<D> lattice_origin = Vec<D>::Zero();  // fluid lattice points are origin + (i + 1/2) r0
+  Vec<D> domain_upper = Vec<D>::Constant(std::numeric_limits<double>::infinity());  // mesh walls are seeded below it
   FibreSeeding fibres;                     // none unless fibres.wanted()
 };
 

@@ -1,6 +1,6 @@
 #pragma once
-// Shapes a scene names, as plain structs. Axis-aligned boxes for now; the CGAL-built moulds and
-// hoppers (issue 3) will sit beside them behind the same seeding interface.
+// Shapes a scene names, as plain structs: axis-aligned boxes, the casting scenes' moulds, hoppers,
+// cut-outs and polygons, and (3D) solids bounded by triangle meshes.
 #include <array>
 #include <string>
 #include <vector>
@@ -58,6 +58,15 @@ struct CutOut2D {
 struct PolygonWall2D {
   std::string name = "polygon";
   std::vector<Vec<2>> vertices;
+};
+
+// 3D only: a solid of the user's own shape, bounded by a closed triangle mesh (STL, OFF, OBJ or
+// PLY), scaled about the origin and then translated (geometry/solid_3d).
+struct MeshWall {
+  std::string name = "mesh";
+  std::string file;
+  double scale = 1.0;
+  Vec<3> translate = Vec<3>::Zero();
 };
 
 struct Casting2D {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "geometry/casting_2d.hpp"
+#include "geometry/solid_3d.hpp"
 #include "geometry/solid_2d.hpp"
 #include "io/scene_schema.hpp"
 #include "sim/kernel.hpp"
@@ -234,7 +235,7 @@ void check_casting(const std::string& source, json& s, int d, double r0, double 
   const bool any = !s["moulds"].empty() || !s["hoppers"].empty() || !s["cutouts"].empty() || !s["polygons"].empty();
   if (d == 2 || !any) return check_shapes(source, s, r0, support, lo, hi);
   if (!s["polygons"].empty())
-    fail(source, "polygons.0", "polygons are 2D walls; a 3D wall of your own shape needs a mesh, which is not supported yet");
+    fail(source, "polygons.0", "polygons are 2D walls; a 3D wall of your own shape is a closed triangle mesh (key meshes)");
   const std::string what = "in 3D a casting is its x-z cross-section extruded along y, so the domain must be periodic in y";
   if (!s["domain"]["periodic"][1].get<bool>()) fail(source, "domain.periodic", what);
   for (std::size_t i = 0; i < s["moulds"].size(); ++i) {
@@ -246,6 +247,37 @@ void check_casting(const std::string& source, json& s, int d, double r0, double 
   }
   const json p = cross_section(s);
   check_shapes(source, p, r0, support, {lo[0], lo[2]}, {hi[0], hi[2]});
+}
+
+// Meshes: 3D only, readable, closed, and inside the domain except along periodic axes. A relative
+// file name is taken from the scene file's folder and stored absolute in the resolved scene.
+void check_meshes(const std::string& source, json& s, int d, const std::vector<double>& lo, const std::vector<double>& hi) {
+  json& meshes = s["meshes"];
+  if (meshes.empty()) return;
+  if (d == 2) fail(source, "meshes.0", "meshes are 3D walls; a 2D wall of your own shape is a polygon (key polygons)");
+  const auto periodic = s["domain"]["periodic"].get<std::vector<bool>>();
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    json& m = meshes[i];
+    const std::string key = "meshes." + std::to_string(i);
+    if (m["name"].get<std::string>().empty()) m["name"] = "mesh" + std::to_string(i);
+    if (!m.contains("translate")) m["translate"] = std::vector<double>(3, 0.0);
+    std::filesystem::path file = m["file"].get<std::string>();
+    if (file.is_relative()) file = std::filesystem::path(source).parent_path() / file;
+    m["file"] = std::filesystem::absolute(file).lexically_normal().string();
+    const auto t = vec(m["translate"]);
+    geometry::Solid3D solid;
+    try {
+      solid = geometry::Solid3D::read(m["file"], m["scale"], Vec<3>(t[0], t[1], t[2]));
+    } catch (const std::invalid_argument& error) {
+      fail(source, key + ".file", error.what());
+    }
+    const auto [box_lo, box_hi] = solid.bounding_box();
+    for (int k = 0; k < 3; ++k)
+      if (!periodic[k] && (box_lo[k] < lo[k] - 1e-12 || box_hi[k] > hi[k] + 1e-12))
+        fail(source, key, "mesh '" + m["name"].get<std::string>() + "' spans " + show(box_lo[k]) + " - " + show(box_hi[k]) +
+                              " m along axis " + std::to_string(k) + " (after scale and translate), outside the domain " +
+                              show(lo[k]) + " - " + show(hi[k]) + " m; only along a periodic axis may it reach beyond");
+  }
 }
 
 void check_shapes(const std::string& source, const json& s, double r0, double support, const std::vector<double>& lo,
@@ -334,8 +366,9 @@ void finish(const std::string& source, json& s, int d) {
     }
   }
   check_casting(source, s, d, r0, support, lo, hi);
+  check_meshes(source, s, d, lo, hi);
   check_fibres(source, s, d, r0, support);
-  for (const char* list : {"walls", "moulds", "hoppers", "cutouts", "polygons"})
+  for (const char* list : {"walls", "moulds", "hoppers", "cutouts", "polygons", "meshes"})
     for (std::size_t i = 0; i < s[list].size(); ++i) {
       const json& w = s[list][i];
       if (w["condition"] == "navier_slip" && !(w["slip_length"].get<double>() > 0.0))
@@ -528,6 +561,7 @@ SceneSetup<D> make_setup(const Scene& scene) {
   c.free_surface_threshold = p["free_surface_threshold"];
 
   c.shifting = s["shifting"]["enabled"];
+  c.wall_clearance = s["boundary"]["clearance"];
   c.shifting_coefficient = s["shifting"]["coefficient"];
   c.shifting_max = s["shifting"]["max_fraction"];
 
@@ -577,6 +611,7 @@ SceneSetup<D> make_setup(const Scene& scene) {
   }
   for (const auto& f : s["fluid"]) g.fluid.push_back({v(f["min"]), v(f["max"]), v(f["velocity"])});
   g.lattice_origin = v(s["domain"]["min"]);
+  g.domain_upper = v(s["domain"]["max"]);
   if constexpr (D == 3) g.extrusion_length = s["domain"]["max"][1].get<double>() - s["domain"]["min"][1].get<double>();
   {
     const json shapes = D == 3 ? cross_section(s) : s;
@@ -623,6 +658,13 @@ SceneSetup<D> make_setup(const Scene& scene) {
       if (w < friction_stresses.size()) wall.friction_stress = friction_stresses[w];
       c.walls.push_back(wall);
     }
+  }
+  for (const auto& m : s["meshes"]) {
+    g.meshes.push_back({m["name"], m["file"], m["scale"], Vec<3>(m["translate"][0], m["translate"][1], m["translate"][2])});
+    WallSettings<D> wall{m["name"], wall_condition_from_name(m["condition"]), Vec<D>::Zero()};
+    wall.slip_length = m["slip_length"];
+    wall.friction_stress = m["friction_stress"];
+    c.walls.push_back(wall);
   }
   return setup;
 }

@@ -147,10 +147,16 @@ std::vector<KeySpec> build() {
       vector("cutouts[].centre", json(), "m", "Centre of the circle."),
       positive("cutouts[].radius", json(), "m", "Radius of the circle."),
 
-      list("polygons", false, "2D only: solid walls of the user's own shape, each a simple polygon (3D meshes are not supported yet)."),
+      list("polygons", false, "2D only: solid walls of the user's own shape, each a simple polygon (in 3D: meshes)."),
       text("polygons[].name", "", "Name used in messages; default polygon<index>."),
       {"polygons[].vertices", KeyType::point_list, json(), true, {}, {}, false, {}, "m",
        "Corners of the polygon in order (either orientation), at least three; it must not cross itself."},
+
+      list("meshes", false, "3D only: solid walls of the user's own shape, each bounded by a closed triangle mesh (STL, OFF, OBJ or PLY; the solid is inside it). Fluid blocks and hopper fills are clipped to the space outside them. They may touch other walls but should not cross them."),
+      text("meshes[].name", "", "Name used in messages; default mesh<index>."),
+      text("meshes[].file", json(), "Mesh file; a relative path is relative to the scene file's folder."),
+      positive("meshes[].scale", 1.0, "-", "Factor applied to the mesh's coordinates (about the origin) before the translation, e.g. 0.001 for a mesh in millimetres."),
+      derived_vector("meshes[].translate", "m", "Shift applied after scaling; default 0."),
 
       list("fluid", false, "Blocks of fluid, each filled with particles on a lattice of spacing r0 (needed unless a hopper holds the mix)."),
       vector("fluid[].min", json(), "m", "Lower corner of the block."),
@@ -205,11 +211,14 @@ std::vector<KeySpec> build() {
       integer("fibres.penalty_iterations", 200, 1, 100000, "Most re-solves of one step with the penalty constraint; beyond it the run stops as unstable."),
       integer("fibres.seed", 1, 0, 2147483647, "Seed of the random fibre positions and directions (the same seed gives the same fibres)."),
 
+      number("boundary.clearance", 0.25, "r0", "Mix particles are kept at least this far from every wall surface (a fraction of r0; the wall layer stands r0/2 behind it). A free-surface particle has p = 0, so the wall's pressure condition does not hold it: on a sloping free-slip or friction wall it would sink in. 0 = off.", 0.0, 0.5),
       boolean("shifting.enabled", true, "Fickian particle shifting (Lind et al. 2012), off in unyielded plugs. Without it ISPH particles cluster in shear flow until the run blows up (Poiseuille: 3-5 s)."),
       positive("shifting.coefficient", 2.0, "-", "A in D = A h |u| dt.", 100.0),
       positive("shifting.max_fraction", 0.2, "-", "Largest shift per step as a fraction of r0.", 1.0),
   };
-  for (const std::string list : {"walls[]", "moulds[]", "hoppers[]", "cutouts[]", "polygons[]"}) {
+  for (auto& k : keys)
+    if (k.path == "meshes[].file") k.required = true;
+  for (const std::string list : {"walls[]", "moulds[]", "hoppers[]", "cutouts[]", "polygons[]", "meshes[]"}) {
     auto last = keys.end();
     for (auto k = keys.begin(); k != keys.end(); ++k)
       if (k->path.rfind(list + ".", 0) == 0) last = k;

@@ -29,12 +29,14 @@ double max_fibre_length_error(const ParticleSet<D>& particles, const Domain<D>& 
 }
 
 template <int D>
-void project_fibres(ParticleSet<D>& particles, const Domain<D>& domain, const std::vector<char>* held) {
+void project_fibres(ParticleSet<D>& particles, const Domain<D>& domain, const std::vector<char>* held,
+                    const std::vector<char>* only) {
   const int count = static_cast<int>(particles.fibres.size());
 #pragma omp parallel for schedule(static)
   for (int f = 0; f < count; ++f) {
     const FibrePair& fibre = particles.fibres[f];
     const int i = fibre.first, j = fibre.second;
+    if (only && !(*only)[i] && !(*only)[j]) continue;
     // Shares of the correction: mass-weighted (about the centre of mass), or all on the free end.
     double share_i = particles.mass[j] / (particles.mass[i] + particles.mass[j]);
     if (held && (*held)[i] != (*held)[j]) share_i = (*held)[i] ? 0.0 : 1.0;
@@ -95,8 +97,8 @@ template double fibre_length_error<2>(const ParticleSet<2>&, const Domain<2>&, c
 template double fibre_length_error<3>(const ParticleSet<3>&, const Domain<3>&, const FibrePair&);
 template double max_fibre_length_error<2>(const ParticleSet<2>&, const Domain<2>&);
 template double max_fibre_length_error<3>(const ParticleSet<3>&, const Domain<3>&);
-template void project_fibres<2>(ParticleSet<2>&, const Domain<2>&, const std::vector<char>*);
-template void project_fibres<3>(ParticleSet<3>&, const Domain<3>&, const std::vector<char>*);
+template void project_fibres<2>(ParticleSet<2>&, const Domain<2>&, const std::vector<char>*, const std::vector<char>*);
+template void project_fibres<3>(ParticleSet<3>&, const Domain<3>&, const std::vector<char>*, const std::vector<char>*);
 template void start_penalty<2>(const ParticleSet<2>&, const Domain<2>&, std::vector<PenaltyIterate<2>>&);
 template void start_penalty<3>(const ParticleSet<3>&, const Domain<3>&, std::vector<PenaltyIterate<3>>&);
 template int update_penalty_forces<2>(ParticleSet<2>&, const Domain<2>&, std::vector<PenaltyIterate<2>>&, double, double);

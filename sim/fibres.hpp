@@ -41,8 +41,10 @@ double max_fibre_length_error(const ParticleSet<D>& particles, const Domain<D>& 
 // The projection constraint on positions and velocities of every fibre. held (optional, per
 // particle) marks ends pressed against a wall: a fibre with one such end is corrected at its other
 // end only, so the constraint never pushes an end into the wall (the wall takes the impulse).
+// only (optional, per particle): just the fibres with an end marked there.
 template <int D>
-void project_fibres(ParticleSet<D>& particles, const Domain<D>& domain, const std::vector<char>* held = nullptr);
+void project_fibres(ParticleSet<D>& particles, const Domain<D>& domain, const std::vector<char>* held = nullptr,
+                    const std::vector<char>* only = nullptr);
 
 // The penalty iteration of one fibre within one step: the force along the fibre (on its second
 // end; the first gets the opposite) and the length error it gave.

@@ -77,6 +77,9 @@ struct SimulationSettings {
   double free_surface_threshold = 0.0;  // div r below this marks a free-surface particle; 0 = 1.5 (2D) / 2.4 (3D)
 
   bool shifting = true;  // without it a sheared ISPH lattice clusters and blows up (docs/validation.md)
+  // Mix particles are kept at least this far from a wall surface, as a fraction of r0 (0 = off;
+  // sim/wall_clearance).
+  double wall_clearance = 0.25;
   double shifting_coefficient = 2.0;  // A in D = A h |u| dt (Lind et al. 2012)
   double shifting_max = 0.2;          // cap on |dr| as a fraction of r0
 

@@ -33,6 +33,7 @@ void Simulation<D>::fill_record(const StepReport& report) {
   record_.free_surface_count = report.free_surface_count;
   record_.fibre_length_error = report.fibre_length_error;
   record_.fibre_solves = report.fibre_solves;
+  record_.fibre_wall_contacts = report.fibre_wall_contacts;
   record_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
 }
 

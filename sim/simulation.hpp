@@ -22,6 +22,7 @@ struct StepRecord {
   int free_surface_count = 0;
   double fibre_length_error = 0.0;  // largest |L - L0| / L0 after the step
   int fibre_solves = 0;             // extra solves of the step for the penalty constraint
+  int fibre_wall_contacts = 0;      // fibres moved out of a wall along their length
   double wall_seconds = 0.0;
 };
 

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 
+#include "sim/fibre_wall_contact.hpp"
 #include "sim/shifting.hpp"
+#include "sim/wall_clearance.hpp"
 
 namespace fibresph {
 
@@ -13,8 +15,10 @@ Stepper<D>::Stepper(const SimulationSettings<D>& settings, ParticleSet<D>& parti
       kernel_(settings.kernel, settings.h()),
       walls_(particles, settings.walls, settings.r0),
       viscous_(settings),
-      pressure_(settings) {
+      pressure_(settings),
+      wall_layer_(settings.r0) {
   volume_ = particles.mass.cwiseQuotient(particles.density);
+  wall_layer_.build(particles_);
   particles_.effective_viscosity.setConstant(settings.rheology.effective_viscosity(0.0));
 }
 
@@ -85,7 +89,7 @@ StepReport Stepper<D>::step(double max_dt) {
     particles_.fibre_force.setZero();
     start_penalty(particles_, settings_.domain, penalty_);
     for (int attempt = 0;; ++attempt) {
-      project_and_move(dt, report);
+      project_and_move(dt, report, attempt > 0);
       if (attempt == settings_.penalty_iterations ||
           update_penalty_forces(particles_, settings_.domain, penalty_, settings_.fibre_tolerance, dt) == 0)
         break;
@@ -93,26 +97,33 @@ StepReport Stepper<D>::step(double max_dt) {
       particles_.position = start_position_;
       particles_.velocity = start_velocity_;
       particles_.pressure = start_pressure_;
-      if (!settings_.rheology.is_newtonian() || settings_.shifting) update_rheology();
     }
   } else {
     project_and_move(dt, report);
   }
   if (settings_.shifting) shift_particles(particles_, neighbours_, settings_, kernel_, volume_, gradient_, dt);
+  keep_clear_of_walls(particles_, settings_.domain, wall_layer_, settings_.wall_clearance * settings_.r0, &cleared_);
   if (fibres) {
-    if (settings_.fibre_constraint == FibreConstraint::projection) {
-      walls_.mark_held(neighbours_, particles_.fibres, held_);
+    // The projection holds every fibre; the penalty loop has held them already, and only a fibre
+    // whose end was just moved out to the walls' clearance is put back to its length here.
+    walls_.mark_held(neighbours_, particles_.fibres, held_);
+    if (settings_.fibre_constraint == FibreConstraint::projection)
       project_fibres(particles_, settings_.domain, &held_);
-    }
+    else
+      project_fibres(particles_, settings_.domain, &held_, &cleared_);
+    // Last, so that no fibre ends the step through a wall (it moves fibres by at most a fraction
+    // of r0, and puts them back to their length).
+    report.fibre_wall_contacts = resolve_fibre_wall_contacts(particles_, settings_.domain, wall_layer_, settings_.r0);
     report.fibre_length_error = max_fibre_length_error(particles_, settings_.domain);
   }
   return report;
 }
 
 template <int D>
-void Stepper<D>::project_and_move(double dt, StepReport& report) {
+void Stepper<D>::project_and_move(double dt, StepReport& report, bool again) {
   const int n = particles_.fluid_count;
-  report.viscous = viscous_.predict(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_, gradient_);
+  report.viscous = again ? viscous_.predict_again(particles_, neighbours_, walls_, dt, u_star_)
+                         : viscous_.predict(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_, gradient_);
   report.pressure = pressure_.solve(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_,
                                     settings_.incremental_pressure);
   pressure_.correct(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_);

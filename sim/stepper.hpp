@@ -5,6 +5,7 @@
 //   -> particle shifting.
 #include <vector>
 
+#include "sim/wall_layer_grid.hpp"
 #include "sim/kinematics.hpp"
 #include "sim/neighbours.hpp"
 #include "sim/pressure.hpp"
@@ -23,6 +24,7 @@ struct StepReport {
   int free_surface_count = 0;
   int fibre_solves = 0;          // extra solves of eqs. 5-11 for the penalty constraint
   double fibre_length_error = 0; // largest |L - L0| / L0 after the constraint
+  int fibre_wall_contacts = 0;   // fibres moved out of a wall along their length
 };
 
 template <int D>
@@ -38,7 +40,10 @@ class Stepper {
   void refresh_diagnostics();
 
   // After particles were added or taken out (a gate opened).
-  void particles_changed() { volume_ = particles_.mass.cwiseQuotient(particles_.density); }
+  void particles_changed() {
+    volume_ = particles_.mass.cwiseQuotient(particles_.density);
+    wall_layer_.build(particles_);
+  }
 
   const NeighbourList<D>& neighbours() const { return neighbours_; }
   const Kernel<D>& kernel() const { return kernel_; }
@@ -51,7 +56,8 @@ class Stepper {
   void initialise_pressure();
   void update_rheology();  // shear rate and effective viscosity from the current velocity
   // Eqs. 5, 6, 9, 10 and 11: predictor, PPE, corrector, position update.
-  void project_and_move(double dt, StepReport& report);
+  // again: a penalty re-solve (sim/viscosity predict_again: the viscosity of the first solve).
+  void project_and_move(double dt, StepReport& report, bool again = false);
 
   const SimulationSettings<D>& settings_;
   ParticleSet<D>& particles_;
@@ -68,6 +74,8 @@ class Stepper {
   bool pressure_initialised_ = false;
   std::vector<PenaltyIterate<D>> penalty_;  // the penalty constraint's per-fibre iteration
   std::vector<char> held_;                  // fibre ends pressed against a wall (projection)
+  WallLayerGrid<D> wall_layer_;             // for fibre-wall contact and the walls' clearance
+  std::vector<char> cleared_;               // mix particles moved out to the clearance this step
   VecArray<D> start_position_, start_velocity_;  // the state a penalty re-solve starts from
   Eigen::VectorXd start_pressure_;
 };

@@ -157,6 +157,31 @@ ViscousReport ViscousPredictor<D>::predict(ParticleSet<D>& particles, const Neig
     const double scale = std::max(u_star.leftCols(n).norm(), 1e-300);
     if ((u_star.leftCols(n) - previous).norm() / scale < settings_.picard_tolerance) break;
   }
+  if (!particles.fibres.empty() && settings_.fibre_constraint == FibreConstraint::penalty) {
+    last_strain_velocity_ = *strain_velocity_;
+    last_strain_gradient_ = *strain_gradient_;
+  }
+  return report;
+}
+
+template <int D>
+ViscousReport ViscousPredictor<D>::predict_again(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
+                                                 const WallModel<D>& walls, double dt, VecArray<D>& u_star) {
+  ViscousReport report;
+  u_star = particles.velocity;
+  if (settings_.viscosity_scheme == ViscosityScheme::explicit_) {
+    strain_velocity_ = &particles.velocity;
+    explicit_step(particles, neighbours, walls, dt, u_star);
+    report.picard_sweeps = 1;
+    return report;
+  }
+  strain_velocity_ = &last_strain_velocity_;
+  strain_gradient_ = &last_strain_gradient_;
+  const SolveReport solve = implicit_solve(particles, neighbours, walls, dt, u_star);
+  report.iterations = solve.iterations;
+  report.residual = solve.residual;
+  report.converged = solve.converged;
+  report.picard_sweeps = 1;
   return report;
 }
 

@@ -36,6 +36,13 @@ class ViscousPredictor {
                         const Eigen::VectorXd& volume, double dt, VecArray<D>& u_star,
                         std::vector<Mat<D>>& gradient);
 
+  // The same step solved again with other body forces (the penalty constraint's re-solves), with
+  // the viscosity where the last predict() left it: one linear solve, no Picard sweeps, so that
+  // u* depends linearly and continuously on the forces. Picard sweeps that stop at a tolerance
+  // make it jump, and the per-fibre secant on the penalty force then cycled without converging.
+  ViscousReport predict_again(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
+                              const WallModel<D>& walls, double dt, VecArray<D>& u_star);
+
  private:
   // g, and -grad p_n / rho in the incremental pressure scheme.
   Vec<D> body_acceleration(const ParticleSet<D>& particles, int a) const {
@@ -55,6 +62,9 @@ class ViscousPredictor {
   // Velocity and gradient read by the pair-strain mean during one assembly.
   const VecArray<D>* strain_velocity_ = nullptr;
   const std::vector<Mat<D>>* strain_gradient_ = nullptr;
+  // What the last predict() left them at, for predict_again().
+  VecArray<D> last_strain_velocity_;
+  std::vector<Mat<D>> last_strain_gradient_;
   double eps2_;
   double normalisation_;  // laplacian_normalisation() of the kernel
   std::unique_ptr<LinearSolver> solver_;

@@ -95,6 +95,16 @@ INSTANTIATE_TEST_SUITE_P(
                       BadRun{"unknown_fibre_constraint",
                              "run " + example("paper/square_gap50_uhpscc1.json") + " --set fibres.constraint=glue",
                              "fibres.constraint"},
+                      BadRun{"mesh_file_missing",
+                             "run " + example("mesh_mould_3d.json") + " --set meshes.0.file=no_such_mould.stl",
+                             "meshes.0.file"},
+                      BadRun{"mesh_not_closed",
+                             "run " + example("mesh_mould_3d.json") + " --set meshes.1.file=" + std::string(FIBRESPH_SOURCE_DIR) +
+                                 "/tests/data/open_box.off",
+                             "is not closed"},
+                      BadRun{"mesh_outside_domain",
+                             "run " + example("mesh_mould_3d.json") + " --set meshes.1.translate=[0,0,0.4]",
+                             "meshes.1"},
                       BadRun{"zero_threads", "run " + example("dam_break_2d.json") + " --threads 0", "threads"}),
     [](const auto& info) { return info.param.name; });
 

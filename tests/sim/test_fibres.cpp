@@ -10,7 +10,9 @@
 
 #include <Eigen/Geometry>
 
+#include "sim/fibre_wall_contact.hpp"
 #include "sim/fibres.hpp"
+#include "support/hand_made_particles.hpp"
 
 namespace fibresph {
 namespace {
@@ -172,6 +174,68 @@ TEST(FibrePenalty, ForcesAreEqualOppositeAndAlongTheFibre) {
   q.fibres[0].length = 0.0301 * (1.0 + 5e-6);
   start_penalty(q, Domain<2>{}, iterates);
   EXPECT_EQ(update_penalty_forces(q, Domain<2>{}, iterates, 1e-5, 1e-3), 0);
+}
+
+}  // namespace
+}  // namespace fibresph
+
+namespace fibresph {
+namespace {
+
+// A fibre laid as a chord across a 45 mm cut-out (its wall layer a ring of particles r0 / 2
+// inside the circle, normals outward), both ends just outside the circle and its middle 2 mm inside
+// (a 30 mm chord), moving towards the centre: the contact moves it out until
+// every point of its interior keeps r0 / 4 from the surface (r0 / 10 per step), removes its
+// velocity into the wall, and leaves its length exact.
+TEST(FibreWallContact, ChordAcrossACutOutIsPushedOut) {
+  const double R = 0.045, r0 = 0.005, L = 0.03;
+  const int ring = static_cast<int>(std::lround(2 * pi * (R - 0.5 * r0) / r0));
+  std::vector<Vec<2>> wall, normals;
+  for (int k = 0; k < ring; ++k) {
+    const double a = 2 * pi * k / ring;
+    normals.emplace_back(std::cos(a), std::sin(a));
+    wall.push_back((R - 0.5 * r0) * normals.back());
+  }
+  const double half = std::asin(0.5 * L / (R + 0.1 * r0));  // ends 0.1 r0 outside the surface
+  const std::vector<Vec<2>> ends = {(R + 0.1 * r0) * Vec<2>(std::cos(pi / 2 + half), std::sin(pi / 2 + half)),
+                                    (R + 0.1 * r0) * Vec<2>(std::cos(pi / 2 - half), std::sin(pi / 2 - half))};
+  auto q = testing::hand_made_particles<2>(ends, ParticleKind::fibre, wall, normals, 0.5 * r0, 0.06);
+  q.velocity.col(0) = q.velocity.col(1) = Vec<2>(0.01, -0.2);
+  q.fibres = {FibrePair{0, 1, L}};
+  q.finalise();
+  const double depth_before = R - std::sqrt(std::pow(R + 0.1 * r0, 2) - 0.25 * L * L);
+  ASSERT_GT(depth_before, 0.4 * r0);  // the middle is inside the circle
+
+  WallLayerGrid<2> walls(r0);
+  walls.build(q);
+  const Domain<2> domain;
+  EXPECT_GT(worst_fibre_wall_overlap(q, domain, walls, r0), 0.55 * r0);
+  // At most r0 / 10 per step: out within ten steps, each moving it.
+  for (int step = 0; step < 10 && worst_fibre_wall_overlap(q, domain, walls, r0) > 1e-9 * r0; ++step) {
+    const double before = worst_fibre_wall_overlap(q, domain, walls, r0);
+    EXPECT_EQ(resolve_fibre_wall_contacts(q, domain, walls, r0), 1);
+    EXPECT_LE(before - worst_fibre_wall_overlap(q, domain, walls, r0), 0.1 * r0 + 1e-12);
+  }
+  EXPECT_LT(worst_fibre_wall_overlap(q, domain, walls, r0), 0.01 * r0);
+  // Against the exact circle: no point of the fibre inside it, the middle about r0 / 4 out.
+  const Vec<2> a = q.position.col(0), b = q.position.col(1);
+  double closest = 1e9;
+  for (int s = 0; s <= 100; ++s) closest = std::min(closest, (a + (s / 100.0) * (b - a)).norm());
+  EXPECT_GT(closest, R + 0.15 * r0);
+  EXPECT_LT(closest, R + 0.35 * r0);
+  EXPECT_NEAR((b - a).norm(), L, 1e-12 * L);
+  // The middle no longer moves into the wall (to within the tilt of the nearest wall particle's
+  // normal, one particle spacing along the ring: 1 % of the 0.2 m/s it had); the ends' relative
+  // velocity has no stretching part.
+  const Vec<2> middle_velocity = 0.5 * (q.velocity.col(0) + q.velocity.col(1));
+  EXPECT_GE(middle_velocity.dot((0.5 * (a + b)).normalized()), -0.01 * 0.2);
+  EXPECT_NEAR((q.velocity.col(1) - q.velocity.col(0)).dot((b - a).normalized()), 0.0, 1e-12);
+  // A fibre clear of the wall is left alone.
+  q.position.col(0) += Vec<2>(0, 0.02);
+  q.position.col(1) += Vec<2>(0, 0.02);
+  const VecArray<2> before = q.position;
+  EXPECT_EQ(resolve_fibre_wall_contacts(q, domain, walls, r0), 0);
+  EXPECT_EQ((q.position - before).norm(), 0.0);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "postproc/casting_metrics.hpp"
+#include "postproc/mesh_wall_metrics.hpp"
 #include "support/scene_runner.hpp"
 
 namespace fibresph {
@@ -63,12 +64,13 @@ TEST_P(CastingFill, LosesNoParticleAndFillsTheMould) {
   RecordProperty("mould_fill_fraction", testing::scientific(s.mould_fill_fraction));
   RecordProperty("hopper_mass_left", testing::scientific(s.hopper_mass / mass));
   RecordProperty("mass_in_mould", testing::scientific(in_mould / mass));
-  // The yield stress keeps a layer of about tau0 / (rho g sin theta) = 9 mm on the hopper's
-  // no-slip sides, one particle row at this resolution: 18 % (square) and 15 % (cut-out) of the
-  // mix is still in the hopper at t = 2 s, 77 % in the mould, the rest dripping from the hopper.
-  EXPECT_LE(s.hopper_mass, 0.25 * mass) << "the hopper has not emptied";
+  // The hopper's walls slip (free-slip), so it empties: with no-slip walls the yield stress kept
+  // a layer of about tau0 / (rho g sin theta) = 9 mm on its sides, 18 % (square) and 15 %
+  // (cut-out) of the mix at t = 2 s. The mix that does not fit the cavity (the hopper holds the
+  // cavity's area of lattice, which settles less densely) heaps above the rim.
+  EXPECT_LE(s.hopper_mass, 0.02 * mass) << "the hopper has not emptied";
+  EXPECT_GE(s.mould_fill_fraction, 0.8);
   EXPECT_GE(in_mould, 0.7 * mass);
-  EXPECT_GE(in_mould + s.hopper_mass, 0.9 * mass) << "mix stuck between hopper and mould";
 }
 
 // The square casting carries its 2.5 % of fibres (68 at this resolution, a third of the mix's
@@ -81,6 +83,68 @@ INSTANTIATE_TEST_SUITE_P(Paper, CastingFill,
                                            CastingCase{"cutout", "paper/cutout_gap100_uhpscc2.json",
                                                        {"fibres.volume_fraction=0"}}),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// What a run driven as `fibresph run` drives it did, checked after every step.
+struct StepChecks : SimulationObserver<2> {
+  explicit StepChecks(const postproc::CastingMetrics& m) : metrics(m) {}
+  void on_step(const ParticleSet<2>& particles, const StepRecord& r) override {
+    const auto s = metrics.sample(particles);
+    most_leaked = std::max(most_leaked, s.leaked);
+    deepest = std::max(deepest, s.wall_penetration);
+    worst_length = std::max(worst_length, r.fibre_length_error);
+    most_solves = std::max(most_solves, r.fibre_solves);
+    solves += r.fibre_solves;
+    ++steps;
+  }
+  const postproc::CastingMetrics& metrics;
+  int most_leaked = 0, most_solves = 0, steps = 0;
+  long solves = 0;
+  double deepest = 0.0, worst_length = 0.0;
+};
+
+// Free-slip walls let the hopper empty (with no-slip ones the yield stress holds about 17 % of the
+// mix on its sides). A lone mix particle left on a sloping free-slip wall is a free-surface
+// particle (p = 0), which the wall's pressure condition does not hold: without boundary.clearance
+// it sank into the hopper walls (here: 3 particles deeper than r0/2, the deepest 2.13 r0). With it
+// none leaks; the deepest any particle goes, between two steps, is 0.28 r0.
+TEST(CastingFreeSlip, HopperEmptiesAndNoParticleSinksIntoItsWalls) {
+  // Driven as `fibresph run` drives it (frames every 0.05 s), checked after every step.
+  auto fill = coarse_fill("paper/square_gap50_uhpscc1.json", {"hoppers.0.condition=free_slip", "moulds.0.condition=free_slip",
+                                                             "fibres.volume_fraction=0", "time.end=2", "output.interval=0.05"});
+  auto& sim = *fill.sim;
+  const int fluid = sim.particles().fluid_count;
+  const double mass = sim.particles().mass.head(fluid).sum();
+  StepChecks checks(*fill.metrics);
+  sim.run(checks);
+  const auto s = fill.metrics->sample(sim.particles());
+  EXPECT_EQ(checks.most_leaked, 0);
+  EXPECT_LE(s.hopper_mass, 0.02 * mass) << "the hopper has not emptied";
+  EXPECT_GE(s.mould_fill_fraction, 0.8);
+  RecordProperty("hopper_left", testing::scientific(s.hopper_mass / mass));
+  RecordProperty("deepest_in_a_wall_r0", testing::scientific(checks.deepest / 0.01));
+  std::printf("free-slip casting at 2 s: %.2f %% of the mix left in the hopper, mould fill %.3f, deepest in a wall %.2f r0\n",
+              100 * s.hopper_mass / mass, s.mould_fill_fraction, checks.deepest / 0.01);
+}
+
+// The paper's penalty constraint in the coarse cut-out casting (57 fibres next to each other and
+// to the cut-out): every fibre within 1e-5 of its length after every step. Before the re-solves
+// kept the first solve's viscosity, two neighbouring fibres cycled at 3.5e-5 for 200 solves at
+// 0.34 s (the Picard sweeps, which end at a tolerance, made u* jump with the penalty force).
+TEST(PenaltyConstraint, HoldsEveryFibreThroughTheCoarseCutOutCasting) {
+  auto fill = coarse_fill("paper/cutout_gap100_uhpscc1.json", {"fibres.constraint=penalty", "hoppers.0.condition=no_slip",
+                                                              "time.end=1", "output.interval=0.05"});
+  auto& sim = *fill.sim;
+  StepChecks checks(*fill.metrics);
+  ASSERT_GT(sim.particles().fibres.size(), 50u);
+  sim.run(checks);
+  EXPECT_EQ(checks.most_leaked, 0);
+  EXPECT_LE(checks.worst_length, 1e-5);
+  EXPECT_LT(checks.most_solves, 200);
+  RecordProperty("extra_solves_per_step", testing::scientific(static_cast<double>(checks.solves) / checks.steps));
+  RecordProperty("most_extra_solves", checks.most_solves);
+  std::printf("penalty, coarse cut-out to 1 s: %d steps, %.2f extra solves per step (at most %d), length error <= %.3g\n",
+              checks.steps, static_cast<double>(checks.solves) / checks.steps, checks.most_solves, checks.worst_length);
+}
 
 TEST(CastingGate, HoldsTheMixUntilItOpens) {
   auto fill = coarse_fill("paper/square_gap50_uhpscc1.json", {"hoppers.0.gate_open_time=0.1"});
@@ -97,6 +161,20 @@ TEST(CastingGate, HoldsTheMixUntilItOpens) {
   EXPECT_EQ(open.leaked, 0);
 }
 
+// Advances to `until` in checkpoints `every` apart; a leak at any of them fails the test (and the
+// rest of the run is skipped). Returns the last sample.
+template <int D, class Metrics>
+auto advance_checking_leaks(Simulation<D>& sim, const Metrics& metrics, double every, double until) {
+  auto sample = metrics.sample(sim.particles());
+  for (double t = every; t <= until + 1e-9; t += every) {
+    sim.advance(t);
+    sample = metrics.sample(sim.particles());
+    EXPECT_EQ(sample.leaked, 0) << "t = " << t;
+    if (sample.leaked != 0) break;
+  }
+  return sample;
+}
+
 // The 3D slice (examples/casting_slice_3d.json): the mix starts through the outlet lips of the
 // extruded hopper without a particle leaking into a wall, and the mass stays exact.
 TEST(CastingFill3D, MixLeavesTheHopperWithoutLeaking) {
@@ -111,17 +189,39 @@ TEST(CastingFill3D, MixLeavesTheHopperWithoutLeaking) {
   const double mass = sim.particles().mass.head(fluid).sum();
   const double hopper = metrics.sample(sim.particles()).hopper_mass;
   EXPECT_NEAR(hopper, mass, 1e-9 * mass);
-  postproc::CastingSample sample;
-  for (double t = 0.05; t <= 0.15 + 1e-9; t += 0.05) {
-    sim.advance(t);
-    sample = metrics.sample(sim.particles());
-    ASSERT_EQ(sample.leaked, 0) << "t = " << t;
-  }
+  const auto sample = advance_checking_leaks(sim, metrics, 0.05, 0.15);
   EXPECT_EQ(sim.particles().fluid_count, fluid);
   EXPECT_EQ(sim.particles().mass.head(fluid).sum(), mass);
   EXPECT_LT(sample.front_y, 0.3 - 0.03) << "the mix has not left the outlet";
   EXPECT_LT(sample.hopper_mass, mass);
   RecordProperty("wall_penetration_r0", testing::scientific(sample.wall_penetration / setup.seeding.r0));
+}
+
+// Walls of the user's own shape (examples/mesh_mould_3d.json): a block of mix drops into a beam
+// mould and around a duct former, both closed triangle meshes united by corefinement. No mix
+// particle goes into the mesh walls deeper than r0 / 2, none is lost, the mass is exact, and the
+// mix reaches the floor on both sides of the duct former.
+TEST(CastingFill3D, MixFillsAMeshMouldWithoutLeaking) {
+  const io::Scene s = io::load_scene(testing::example_path("mesh_mould_3d.json"));
+  auto setup = io::make_setup<3>(s);
+  Simulation<3> sim(setup.settings, geometry::seed_particles(setup.seeding));
+  const auto& d = setup.settings.domain;
+  const postproc::MeshWallMetrics metrics(setup.seeding.meshes, setup.seeding.r0, d.lower, d.upper);
+  const int fluid = sim.particles().fluid_count;
+  const double mass = sim.particles().mass.head(fluid).sum();
+  const auto sample = advance_checking_leaks(sim, metrics, 0.1, 0.4);
+  EXPECT_EQ(sim.particles().fluid_count, fluid);
+  EXPECT_EQ(sim.particles().mass.head(fluid).sum(), mass);
+  int below_duct_left = 0, below_duct_right = 0;
+  for (int a = 0; a < fluid; ++a) {
+    const Vec<3> x = sim.particles().position.col(a);
+    if (x[2] < 0.05) (x[0] < 0.1 ? below_duct_left : below_duct_right)++;
+  }
+  EXPECT_GT(below_duct_left, 50);
+  EXPECT_GT(below_duct_right, 50);
+  RecordProperty("wall_penetration_r0", testing::scientific(sample.wall_penetration / setup.seeding.r0));
+  std::printf("mesh mould: %d mix particles, deepest in a wall %.3f r0, below the duct former %d + %d\n", fluid,
+              sample.wall_penetration / setup.seeding.r0, below_duct_left, below_duct_right);
 }
 
 }  // namespace

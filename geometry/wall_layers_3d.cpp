@@ -1,0 +1,136 @@
+#include "geometry/wall_layers_3d.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace fibresph::geometry {
+
+namespace {
+
+// Keeps points at least a spacing from every point kept before (27 cells searched).
+class SpacingFilter {
+ public:
+  explicit SpacingFilter(double cell) : cell_(cell) {}
+  // Cells must be at least as large as the spacing asked for.
+  bool keep(const Vec<3>& x, double spacing) {
+    const long long i = cell(x[0]), j = cell(x[1]), k = cell(x[2]);
+    for (long long di = -1; di <= 1; ++di)
+      for (long long dj = -1; dj <= 1; ++dj)
+        for (long long dk = -1; dk <= 1; ++dk) {
+          auto it = cells_.find(key(i + di, j + dj, k + dk));
+          if (it == cells_.end()) continue;
+          for (const auto& y : it->second)
+            if ((y - x).squaredNorm() < spacing * spacing) return false;
+        }
+    cells_[key(i, j, k)].push_back(x);
+    return true;
+  }
+
+ private:
+  long long cell(double c) const { return static_cast<long long>(std::floor(c / cell_)); }
+  static long long key(long long i, long long j, long long k) { return (i * 1000003LL + j) * 1000033LL + k; }
+  double cell_;
+  std::unordered_map<long long, std::vector<Vec<3>>> cells_;
+};
+
+// Keeps, in order, the candidates at least `spacing` from every point the filter holds.
+std::vector<int> thin_out(const std::vector<WallSeed3D>& candidates, const std::vector<int>& order, double spacing,
+                          SpacingFilter& filter) {
+  std::vector<int> kept;
+  for (int c : order)
+    if (filter.keep(candidates[c].position, spacing)) kept.push_back(c);
+  return kept;
+}
+
+}  // namespace
+
+// Each layer is first sampled densely: the points of a lattice three times finer than r0 whose
+// depth lies in [j r0, (j + 1) r0) are moved onto the depth (j + 1/2) r0 surface. Their number
+// times (r0/3)^3 is the volume of that slab, so the slab's number over 27 is the layer's area over
+// r0^2: the count the layer should have. The dense points are then thinned in lattice order to a
+// spacing s, with s chosen so that the count comes out right. On a face along a lattice plane s
+// just below r0 recovers the square lattice of spacing r0; on a curved or tilted face it gives an
+// even cover without the +-10 % aliasing that a plain projection of the r0 lattice has.
+std::vector<WallSeed3D> seed_wall_layers_3d(const Solid3D& solid, double r0, int layers, const Vec<3>& origin,
+                                            const Vec<3>& lower, const Vec<3>& upper) {
+  std::vector<WallSeed3D> seeds;
+  if (solid.empty()) return seeds;
+  constexpr int refine = 3;  // odd, so that the r0 lattice is part of the fine one
+  const double c = r0 / refine;
+  const auto [box_lo, box_hi] = solid.bounding_box();
+  std::array<long, 3> first{}, last{};
+  for (int k = 0; k < 3; ++k) {
+    const double lo = std::max(box_lo[k], lower[k]), hi = std::min(box_hi[k], upper[k]);
+    first[k] = static_cast<long>(std::floor((lo - origin[k]) / c - 0.5));
+    last[k] = static_cast<long>(std::ceil((hi - origin[k]) / c - 0.5));
+  }
+  const double thickness = layers * r0;
+  auto inside_box = [&](const Vec<3>& x) { return (x.array() >= lower.array()).all() && (x.array() < upper.array()).all(); };
+  std::vector<std::vector<WallSeed3D>> candidates(layers), corner_points(layers);
+  std::vector<long> slab(layers, 0);
+  for (long i = first[0]; i <= last[0]; ++i)
+    for (long j = first[1]; j <= last[1]; ++j)
+      for (long k = first[2]; k <= last[2]; ++k) {
+        const Vec<3> x = origin + c * Vec<3>(i + 0.5, j + 0.5, k + 0.5);
+        if (!inside_box(x)) continue;
+        const auto nearest = solid.closest(x);
+        if (nearest.distance >= thickness || !solid.contains(x)) continue;
+        const int layer = std::min(layers - 1, static_cast<int>(std::floor(nearest.distance / r0)));
+        ++slab[layer];
+        // Towards the fluid: to the nearest surface point, or the face's normal on the surface.
+        const Vec<3> towards = nearest.distance > 1e-9 * r0 ? Vec<3>((nearest.point - x) / nearest.distance) : nearest.face_normal;
+        if (towards.dot(nearest.face_normal) < 1.0 - 1e-9) {
+          // Nearest to an edge or a corner (the inside edges and corners of a cavity): the r0
+          // lattice points stay where they are, which fills the corner as a box wall does.
+          const bool coarse = (i - 1) % refine == 0 && (j - 1) % refine == 0 && (k - 1) % refine == 0;
+          if (coarse) corner_points[layer].push_back({x, towards, nearest.distance});
+          continue;
+        }
+        const Vec<3> y = nearest.point - (layer + 0.5) * r0 * towards;
+        if (!inside_box(y)) continue;
+        // Depth and normal again at the moved point: near an edge its nearest face may differ.
+        const auto moved = solid.closest(y);
+        if (moved.distance < 1e-6 * r0 || !solid.contains(y)) continue;
+        candidates[layer].push_back({y, (moved.point - y) / moved.distance, moved.distance});
+      }
+  for (int layer = 0; layer < layers; ++layer) {
+    const auto& layer_candidates = candidates[layer];
+    const double wanted = static_cast<double>(slab[layer]) / (refine * refine * refine);
+    // First the faces normal to an axis, thinned to the lattice spacing; then the rest (curved and
+    // tilted faces, the arcs around inside edges) at the spacing whose total count is nearest.
+    std::vector<int> axis_faces, rest;
+    for (int q = 0; q < static_cast<int>(layer_candidates.size()); ++q)
+      (layer_candidates[q].normal.cwiseAbs().maxCoeff() > 1.0 - 1e-9 ? axis_faces : rest).push_back(q);
+    SpacingFilter faces_filter(1.2 * r0);
+    for (const auto& p : corner_points[layer]) faces_filter.keep(p.position, 0.0);
+    const std::vector<int> on_faces = thin_out(layer_candidates, axis_faces, 0.999 * r0, faces_filter);
+    const double wanted_rest = wanted - static_cast<double>(on_faces.size() + corner_points[layer].size());
+    auto thin_rest = [&](double spacing) {
+      SpacingFilter filter = faces_filter;
+      return thin_out(layer_candidates, rest, spacing, filter);
+    };
+    std::vector<int> best = thin_rest(0.999 * r0);
+    auto miss = [&](const std::vector<int>& kept) { return std::abs(static_cast<double>(kept.size()) - wanted_rest); };
+    // The count falls as the spacing grows: bisect.
+    double s_lo = 0.7 * r0, s_hi = 1.2 * r0;
+    for (int iteration = 0; iteration < 12 && !rest.empty() && miss(best) > 0.5; ++iteration) {
+      const double spacing = 0.5 * (s_lo + s_hi);
+      auto kept = thin_rest(spacing);
+      (static_cast<double>(kept.size()) > wanted_rest ? s_lo : s_hi) = spacing;
+      if (miss(kept) < miss(best)) best = std::move(kept);
+    }
+    seeds.insert(seeds.end(), corner_points[layer].begin(), corner_points[layer].end());
+    for (int q : on_faces) seeds.push_back(layer_candidates[q]);
+    for (int q : best) seeds.push_back(layer_candidates[q]);
+  }
+  // Layers are thinned one by one: drop a particle nearer than r0 / 2 to one of an outer layer
+  // (near the inside edges, whose lattice points keep their depths).
+  SpacingFilter across(r0);
+  std::vector<WallSeed3D> unique;
+  for (const auto& seed : seeds)
+    if (across.keep(seed.position, 0.5 * r0)) unique.push_back(seed);
+  return unique;
+}
+
+}  // namespace fibresph::geometry

@@ -1,0 +1,22 @@
+#pragma once
+// A mix particle never closer to a wall surface than a clearance (walls.clearance, a fraction of
+// r0; the wall layer stands r0 / 2 behind the surface and the mix rests r0 / 2 in front of it).
+// A free-surface particle on a wall has p = 0, so the wall's pressure condition does not act on
+// it: on a sloping free-slip wall a lone particle then sinks under the normal part of gravity
+// (2 r0 deep in 2 s in the coarse casting). After the position update each mix particle below the
+// clearance over the wall layer's patches (sim/wall_layer_grid) is moved back out along the
+// normal; velocities are left alone (removing the inward part made the casting blow up).
+#include <vector>
+
+#include "sim/domain.hpp"
+#include "sim/particles.hpp"
+#include "sim/wall_layer_grid.hpp"
+
+namespace fibresph {
+
+// Returns the number of particles moved; moved[a] (if given) marks them.
+template <int D>
+int keep_clear_of_walls(ParticleSet<D>& particles, const Domain<D>& domain, const WallLayerGrid<D>& walls, double clearance,
+                        std::vector<char>* moved = nullptr);
+
+}  // namespace fibresph
