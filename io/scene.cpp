@@ -578,6 +578,7 @@ SceneSetup<D> make_setup(const Scene& scene) {
   c.fibre_constraint = fibre_constraint_from_name(fibres["constraint"]);
   c.fibre_tolerance = fibres["tolerance"];
   c.penalty_iterations = fibres["penalty_iterations"];
+  c.fibre_wall_contact = fibres["wall_contact"];
   setup.seeding.fibres = {fibres["count"].get<int>(), fibres["volume_fraction"].get<double>(), fibres["length"].get<double>(),
                           fibres["diameter"].get<double>(), fibres["density"].get<double>(),
                           fibres["seed"].get<std::uint64_t>()};

@@ -209,6 +209,7 @@ std::vector<KeySpec> build() {
              "How the length is held: projection (exact, positions and velocities, no extra solve) or penalty (the paper: penalty forces in the predictor and eqs. 5-11 solved again until every fibre is within fibres.tolerance)."),
       positive("fibres.tolerance", 1e-5, "-", "Largest relative length error |L - L0| / L0 a fibre may have after a step.", 1e-2),
       integer("fibres.penalty_iterations", 200, 1, 100000, "Most re-solves of one step with the penalty constraint; beyond it the run stops as unstable."),
+      boolean("fibres.wall_contact", true, "Keep each fibre's interior r0/4 clear of the walls (moved out along the wall normal, at most r0/10 per step), so that a fibre cannot cut a wall's corner or chord the cut-out. false = the paper's model: contact through the end particles only."),
       integer("fibres.seed", 1, 0, 2147483647, "Seed of the random fibre positions and directions (the same seed gives the same fibres)."),
 
       number("boundary.clearance", 0.25, "r0", "Mix particles are kept at least this far from every wall surface (a fraction of r0; the wall layer stands r0/2 behind it). A free-surface particle has p = 0, so the wall's pressure condition does not hold it: on a sloping free-slip or friction wall it would sink in. 0 = off.", 0.0, 0.5),

@@ -80,6 +80,9 @@ struct SimulationSettings {
   // Mix particles are kept at least this far from a wall surface, as a fraction of r0 (0 = off;
   // sim/wall_clearance).
   double wall_clearance = 0.25;
+  // Fibres' interiors kept clear of the walls (sim/fibre_wall_contact); false = the paper's model,
+  // contact through the end particles only.
+  bool fibre_wall_contact = true;
   double shifting_coefficient = 2.0;  // A in D = A h |u| dt (Lind et al. 2012)
   double shifting_max = 0.2;          // cap on |dr| as a fraction of r0
 

@@ -113,7 +113,8 @@ StepReport Stepper<D>::step(double max_dt) {
       project_fibres(particles_, settings_.domain, &held_, &cleared_);
     // Last, so that no fibre ends the step through a wall (it moves fibres by at most a fraction
     // of r0, and puts them back to their length).
-    report.fibre_wall_contacts = resolve_fibre_wall_contacts(particles_, settings_.domain, wall_layer_, settings_.r0);
+    if (settings_.fibre_wall_contact)
+      report.fibre_wall_contacts = resolve_fibre_wall_contacts(particles_, settings_.domain, wall_layer_, settings_.r0);
     report.fibre_length_error = max_fibre_length_error(particles_, settings_.domain);
   }
   return report;

@@ -64,7 +64,7 @@ TEST_P(CastingFill, LosesNoParticleAndFillsTheMould) {
   RecordProperty("mould_fill_fraction", testing::scientific(s.mould_fill_fraction));
   RecordProperty("hopper_mass_left", testing::scientific(s.hopper_mass / mass));
   RecordProperty("mass_in_mould", testing::scientific(in_mould / mass));
-  // The hopper's walls slip (free-slip), so it empties: with no-slip walls the yield stress kept
+  // The hopper's walls slip here (free-slip), so it empties: with no-slip walls the yield stress keeps
   // a layer of about tau0 / (rho g sin theta) = 9 mm on its sides, 18 % (square) and 15 %
   // (cut-out) of the mix at t = 2 s. The mix that does not fit the cavity (the hopper holds the
   // cavity's area of lattice, which settles less densely) heaps above the rim.
@@ -79,9 +79,9 @@ TEST_P(CastingFill, LosesNoParticleAndFillsTheMould) {
 // per-step instability as the coarse casting at alpha1 = 0.1, docs/validation.md); at the
 // scenes' own r0 = 5 mm it does not.
 INSTANTIATE_TEST_SUITE_P(Paper, CastingFill,
-                         ::testing::Values(CastingCase{"square", "paper/square_gap50_uhpscc1.json", {}},
+                         ::testing::Values(CastingCase{"square", "paper/square_gap50_uhpscc1.json", {"hoppers.0.condition=free_slip"}},
                                            CastingCase{"cutout", "paper/cutout_gap100_uhpscc2.json",
-                                                       {"fibres.volume_fraction=0"}}),
+                                                       {"fibres.volume_fraction=0", "hoppers.0.condition=free_slip"}}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 // What a run driven as `fibresph run` drives it did, checked after every step.
