@@ -18,7 +18,7 @@ Stepper<D>::Stepper(const SimulationSettings<D>& settings, ParticleSet<D>& parti
       pressure_(settings),
       wall_layer_(settings.r0) {
   volume_ = particles.mass.cwiseQuotient(particles.density);
-  wall_layer_.build(particles_);
+  if (!particles_.fibres.empty()) wall_layer_.build(particles_);
   particles_.effective_viscosity.setConstant(settings.rheology.effective_viscosity(0.0));
 }
 
@@ -102,7 +102,7 @@ StepReport Stepper<D>::step(double max_dt) {
     project_and_move(dt, report);
   }
   if (settings_.shifting) shift_particles(particles_, neighbours_, settings_, kernel_, volume_, gradient_, dt);
-  keep_clear_of_walls(particles_, settings_.domain, wall_layer_, settings_.wall_clearance * settings_.r0, &cleared_);
+  keep_clear_of_walls(particles_, settings_.domain, neighbours_, settings_.r0, settings_.wall_clearance * settings_.r0, &cleared_);
   if (fibres) {
     // The projection holds every fibre; the penalty loop has held them already, and only a fibre
     // whose end was just moved out to the walls' clearance is put back to its length here.

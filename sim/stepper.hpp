@@ -42,7 +42,7 @@ class Stepper {
   // After particles were added or taken out (a gate opened).
   void particles_changed() {
     volume_ = particles_.mass.cwiseQuotient(particles_.density);
-    wall_layer_.build(particles_);
+    if (!particles_.fibres.empty()) wall_layer_.build(particles_);
   }
 
   const NeighbourList<D>& neighbours() const { return neighbours_; }
@@ -74,7 +74,7 @@ class Stepper {
   bool pressure_initialised_ = false;
   std::vector<PenaltyIterate<D>> penalty_;  // the penalty constraint's per-fibre iteration
   std::vector<char> held_;                  // fibre ends pressed against a wall (projection)
-  WallLayerGrid<D> wall_layer_;             // for fibre-wall contact and the walls' clearance
+  WallLayerGrid<D> wall_layer_;             // for fibre-wall contact
   std::vector<char> cleared_;               // mix particles moved out to the clearance this step
   VecArray<D> start_position_, start_velocity_;  // the state a penalty re-solve starts from
   Eigen::VectorXd start_pressure_;

@@ -4,19 +4,21 @@
 // A free-surface particle on a wall has p = 0, so the wall's pressure condition does not act on
 // it: on a sloping free-slip wall a lone particle then sinks under the normal part of gravity
 // (2 r0 deep in 2 s in the coarse casting). After the position update each mix particle below the
-// clearance over the wall layer's patches (sim/wall_layer_grid) is moved back out along the
-// normal; velocities are left alone (removing the inward part made the casting blow up).
+// clearance over a wall-layer particle's patch of surface (sim/wall_layer_grid says what a patch
+// is) is moved back out along the normal; velocities are left alone (removing the inward part
+// made the casting blow up). The wall-layer particles near a mix particle are its neighbours
+// from the step's list, built before the particles moved less than a spacing.
 #include <vector>
 
 #include "sim/domain.hpp"
+#include "sim/neighbours.hpp"
 #include "sim/particles.hpp"
-#include "sim/wall_layer_grid.hpp"
 
 namespace fibresph {
 
 // Returns the number of particles moved; moved[a] (if given) marks them.
 template <int D>
-int keep_clear_of_walls(ParticleSet<D>& particles, const Domain<D>& domain, const WallLayerGrid<D>& walls, double clearance,
-                        std::vector<char>* moved = nullptr);
+int keep_clear_of_walls(ParticleSet<D>& particles, const Domain<D>& domain, const NeighbourList<D>& neighbours, double r0,
+                        double clearance, std::vector<char>* moved = nullptr);
 
 }  // namespace fibresph

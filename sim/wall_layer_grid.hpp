@@ -1,6 +1,6 @@
 #pragma once
 // The wall layer (the boundary particles next to a wall surface, depth below r0) in cells of r0,
-// for contact checks of points against the walls: each wall-layer particle b stands for the patch
+// for contact checks of points that are not particles (along a fibre) against the walls: each wall-layer particle b stands for the patch
 // of surface over it, with outward normal n_b and surface point s_b = x_b + d_b n_b. A point p is
 // over that patch when it lies within r0 / 2 of the normal through x_b; its height above the
 // surface there is (p - x_b).n_b - d_b. Built once, and again when a gate opens.
@@ -25,6 +25,8 @@ class WallLayerGrid {
       if (particles.wall_depth[k] < r0_) cells_[key(cell_of(particles.position.col(particles.fluid_count + k)))].push_back(k);
   }
   bool empty() const { return cells_.empty(); }
+  // How far sideways from a wall-layer particle its patch reaches.
+  static double patch_radius(double r0) { return (D == 2 ? 0.5 : 0.75) * r0; }
 
   // The lowest height of p above the patches it is over, and that patch's normal; returns false
   // when p is over none of them within reach (2 r0 either side of the surface).
@@ -40,7 +42,7 @@ class WallLayerGrid {
       for (int b : it->second) {
         const Vec<D> n = particles.wall_normal.col(b);
         const Vec<D> r = domain.displacement(p, particles.position.col(particles.fluid_count + b));
-        if ((r - r.dot(n) * n).norm() > (D == 2 ? 0.5 : 0.75) * r0_) continue;
+        if ((r - r.dot(n) * n).norm() > patch_radius(r0_)) continue;
         const double h = r.dot(n) - particles.wall_depth[b];
         if (std::abs(h) > 2.0 * r0_ || (found && h >= height)) continue;
         found = true;

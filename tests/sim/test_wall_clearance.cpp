@@ -25,17 +25,20 @@ TEST(WallClearance, PutsParticlesBackToTheClearance) {
   auto q = testing::hand_made_particles<2>(mix, ParticleKind::fluid, wall, normals, 0.5 * r0);
   q.velocity.col(0) = Vec<2>(0.3, -0.1);
   q.finalise();
-  WallLayerGrid<2> walls(r0);
-  walls.build(q);
+  Domain<2> domain;
+  domain.lower = Vec<2>(-1, -1);
+  domain.upper = Vec<2>(1, 1);
+  NeighbourList<2> neighbours;
+  neighbours.build(q, domain, Kernel<2>(KernelType::wendland_c2, 1.3 * r0));
   std::vector<char> moved;
-  EXPECT_EQ(keep_clear_of_walls(q, Domain<2>{}, walls, 0.25 * r0, &moved), 2);
+  EXPECT_EQ(keep_clear_of_walls(q, domain, neighbours, r0, 0.25 * r0, &moved), 2);
   EXPECT_NEAR(q.position(1, 0), 0.25 * r0, 1e-15);
   EXPECT_NEAR(q.position(0, 0), 0.001, 1e-15);
   EXPECT_NEAR(q.position(1, 1), 0.25 * r0, 1e-15);
   EXPECT_NEAR(q.position(1, 2), 0.5 * r0, 1e-15);
   EXPECT_EQ(moved, (std::vector<char>{1, 1, 0}));
   EXPECT_EQ(q.velocity.col(0), Vec<2>(0.3, -0.1));
-  EXPECT_EQ(keep_clear_of_walls(q, Domain<2>{}, walls, 0.0), 0);  // off
+  EXPECT_EQ(keep_clear_of_walls(q, domain, neighbours, r0, 0.0), 0);  // off
 }
 
 }  // namespace
