@@ -1,5 +1,5 @@
-add_library(fibresph_app STATIC run_command.cpp progress.cpp)
-target_link_libraries(fibresph_app PUBLIC fibresph_io fibresph_postproc OpenMP::OpenMP_CXX)
+add_library(fibresph_app STATIC run_command.cpp progress.cpp postprocess_command.cpp render_command.cpp)
+target_link_libraries(fibresph_app PUBLIC fibresph_io fibresph_postproc fibresph_render OpenMP::OpenMP_CXX)
 add_executable(fibresph main.cpp)
 target_link_libraries(fibresph PRIVATE fibresph_app CLI11::CLI11)
 set_target_properties(fibresph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,10 +1,12 @@
 // fibresph: the command line. Thin: parses arguments, calls one function per verb, maps failures
-// to exit codes (0 success, 1 internal error, 2 bad input, 3 unstable run).
+// to exit codes (0 success, 1 internal error, 2 bad input, 3 unstable run, 4 no display to render on).
 #include <cstdio>
 #include <exception>
 
 #include <CLI/CLI.hpp>
 
+#include "app/postprocess_command.hpp"
+#include "app/render_command.hpp"
 #include "app/run_command.hpp"
 #include "io/scene_schema.hpp"
 
@@ -23,6 +25,33 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", run.quiet, "No progress output");
   run_cmd->add_flag("--overwrite", run.overwrite, "Replace a previous run in the output folder");
 
+  fibresph::app::PostprocessOptions post;
+  auto* post_cmd = cli.add_subcommand(
+      "postprocess", "Orientation field (orientation.pvd) and fibre, section and fill statistics (CSV) of a run folder");
+  post_cmd->add_option("dir", post.dir, "Run folder (written by fibresph run)")->required();
+  post_cmd->add_option("--cell-size", post.cell_size, "Cell size of the orientation grid [m] (default: the scene's postprocess.cell_size)")
+      ->check(CLI::PositiveNumber);
+  post_cmd->add_option("--distance-bin", post.distance_bin, "Width of the wall-distance bins [m] (default: postprocess.distance_bin)")
+      ->check(CLI::PositiveNumber);
+  post_cmd->add_flag("--quiet", post.quiet, "No summary output");
+
+  fibresph::app::RenderCommandOptions render;
+  auto* render_cmd = cli.add_subcommand("render", "Offscreen PNG of a run's frames (starts a private Xvfb when DISPLAY is unset)");
+  render_cmd->add_option("dir", render.dir, "Run folder")->required();
+  auto* time_opt = render_cmd->add_option("--time", render.time, "Render the frame nearest this time [s] (default: the last)");
+  render_cmd->add_flag("--all", render.all, "Render every frame (and an MP4 when ffmpeg is installed)")->excludes(time_opt);
+  render_cmd->add_option("--color-by", render.color_by, "velocity, pressure, effective_viscosity or shear_rate")
+      ->capture_default_str();
+  render_cmd->add_option("--size", render.size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  render_cmd->add_option("--out", render.out, "PNG file (one frame) or folder (--all); default DIR/images/");
+  render_cmd->add_flag("--orientation", render.orientation, "Draw the orientation field's principal directions");
+  render_cmd->add_flag("--quiet", render.quiet, "No progress output");
+
+  fibresph::app::ReportOptions report;
+  auto* report_cmd = cli.add_subcommand("report", "Post-process a run and write DIR/report.html (images, plots, key numbers)");
+  report_cmd->add_option("dir", report.dir, "Run folder")->required();
+  report_cmd->add_flag("--quiet", report.quiet, "No output");
+
   auto* keys_cmd = cli.add_subcommand("keys", "Print every scene key with unit, default and range (Markdown)");
 
   try {
@@ -33,6 +62,9 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run_cmd) return fibresph::app::run_command(run);
+    if (*post_cmd) return fibresph::app::postprocess_command(post);
+    if (*render_cmd) return fibresph::app::render_command(render);
+    if (*report_cmd) return fibresph::app::report_command(report);
     if (*keys_cmd) {
       std::fputs(fibresph::io::scene_schema_markdown().c_str(), stdout);
       return 0;

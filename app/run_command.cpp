@@ -14,6 +14,8 @@
 #include "io/vtk_writers.hpp"
 #include "postproc/casting_metrics.hpp"
 #include "postproc/mesh_wall_metrics.hpp"
+#include "postproc/run_description.hpp"
+#include "postproc/run_postprocess.hpp"
 #include "sim/simulation.hpp"
 
 namespace fibresph::app {
@@ -29,19 +31,28 @@ class RunFolderWriter final : public SimulationObserver<D> {
   // Extra metrics.csv columns, computed from the particles after every step (a casting's fill).
   using ExtraColumns = std::function<std::vector<double>(const ParticleSet<D>&, const StepRecord&)>;
 
-  RunFolderWriter(const fs::path& dir, const Domain<D>& domain, Progress& progress,
+  RunFolderWriter(const fs::path& dir, const Domain<D>& domain, const postproc::RunDescription& run, Progress& progress,
                   std::vector<std::string> extra_names = {}, ExtraColumns extra = {})
       : series_(dir, "particles"), metrics_(dir / "metrics.csv", std::move(extra_names)), extra_(std::move(extra)),
-        progress_(progress), dir_(dir), domain_(domain) {}
+        progress_(progress), dir_(dir), domain_(domain), run_(run) {}
   void on_step(const ParticleSet<D>& particles, const StepRecord& r) override {
     metrics_.write(r, extra_ ? extra_(particles, r) : std::vector<double>{});
     progress_.update(r.time, r.step, r.dt, r.wall_seconds);
   }
   void on_frame(const ParticleSet<D>& particles, const StepRecord& r, bool) override {
-    series_.add(io::make_particle_frame(particles, r.time, r.step));
+    const auto frame = io::make_particle_frame(particles, r.time, r.step);
+    series_.add(frame);
     if (!particles.fibres.empty()) {
-      if (!fibre_series_) fibre_series_ = std::make_unique<io::FibreSeries>(dir_, "fibres");
-      fibre_series_->add(io::make_fibre_frame(particles, domain_, r.time, r.step));
+      if (!fibre_series_) {
+        fibre_series_ = std::make_unique<io::FibreSeries>(dir_, "fibres");
+        orientation_series_ = std::make_unique<io::ImageSeries>(dir_, "orientation");
+      }
+      const auto fibres = io::make_fibre_frame(particles, domain_, r.time, r.step);
+      fibre_series_->add(fibres);
+      // The orientation-tensor field of this frame (postproc/orientation_field), written beside it.
+      const auto field = postproc::orientation_field(postproc::fibre_set(fibres, run_), postproc::mix_sample(frame, run_),
+                                                     run_.orientation_grid());
+      orientation_series_->add(postproc::orientation_image(field, r.time));
     }
   }
   const io::ParticleSeries& series() const { return series_; }
@@ -53,12 +64,16 @@ class RunFolderWriter final : public SimulationObserver<D> {
   Progress& progress_;
   fs::path dir_;
   Domain<D> domain_;
+  const postproc::RunDescription& run_;
   std::unique_ptr<io::FibreSeries> fibre_series_;  // only for a scene with fibres
+  std::unique_ptr<io::ImageSeries> orientation_series_;
 };
 
 // A folder that holds a previous run is only reused with --overwrite.
 void prepare_folder(const fs::path& dir, bool overwrite) {
-  const char* owned[] = {"particles.pvd", "particles", "fibres.pvd", "fibres", "metrics.csv", "scene.json"};
+  const char* owned[] = {"particles.pvd", "particles", "fibres.pvd", "fibres", "orientation.pvd", "orientation",
+                         "metrics.csv", "scene.json", "fill.csv", "fibre_history.csv", "wall_distance.csv",
+                         "sections.csv", "images", "plots", "report.html"};
   bool previous = false;
   for (const char* name : owned) previous = previous || fs::exists(dir / name);
   if (previous && !overwrite)
@@ -147,7 +162,8 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
         return values;
       };
   }
-  RunFolderWriter<D> writer(dir, setup.settings.domain, progress, extra_names, extra);
+  const auto description = postproc::describe_run(scene, dir);
+  RunFolderWriter<D> writer(dir, setup.settings.domain, description, progress, extra_names, extra);
   try {
     simulation.run(writer);
   } catch (const InstabilityError& error) {
@@ -158,6 +174,9 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
     return 3;
   }
   progress.finish();
+  // The run folder's statistics (fill.csv, fibre_history.csv, wall_distance.csv, sections.csv),
+  // read back from the files just written, as `fibresph postprocess` would.
+  postproc::postprocess_run(description, false);
   const auto& r = simulation.last_record();
   if (!options.quiet && simulation.came_to_rest_at() >= 0.0)
     std::printf("fibresph: the mix came to rest at t = %g s (rms speed below time.rest_speed = %g m/s for %g s)\n",

@@ -21,7 +21,14 @@ find_package(CLI11 REQUIRED)
 # CGAL builds the moulds and hoppers (geometry/); found here so a missing package fails at configure.
 find_package(CGAL REQUIRED)
 
+# VTK's ChartsCore links VTK::mpi, whose interface names MPI::MPI_C (Debian's libvtk9-dev pulls in
+# libopenmpi-dev): find it first, with C enabled, or generation fails.
+find_package(MPI REQUIRED COMPONENTS C)
+# Rendering (postproc/render, plots): vtk_module_autoinit on the rendering target is mandatory,
+# without it rendering segfaults (../shared/TOOLCHAIN.md).
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel IOXML)
+  CommonCore CommonDataModel CommonColor IOCore IOXML IOXMLParser IOImage
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle
+  ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2)
 
 find_package(GTest REQUIRED)

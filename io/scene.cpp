@@ -365,6 +365,14 @@ void finish(const std::string& source, json& s, int d) {
                                             show(2.0 * support) + " m)");
     }
   }
+  for (std::size_t i = 0; i < s["postprocess"]["sections"].size(); ++i) {
+    json& section = s["postprocess"]["sections"][i];
+    const std::string key = "postprocess.sections." + std::to_string(i);
+    if (section["name"].get<std::string>().empty()) section["name"] = "section" + std::to_string(i);
+    double norm = 0.0;
+    for (double x : vec(section["normal"])) norm += x * x;
+    if (!(norm > 0.0)) fail(source, key + ".normal", "value " + show(section["normal"]) + " must not be the zero vector");
+  }
   check_casting(source, s, d, r0, support, lo, hi);
   check_meshes(source, s, d, lo, hi);
   check_fibres(source, s, d, r0, support);
@@ -469,7 +477,16 @@ void apply_override(json& scene, const std::string& assignment, const std::strin
   }
 }
 
+namespace {
+Scene parse(const std::string& text, const std::string& source, const std::vector<std::string>& overrides, bool seed);
+}  // namespace
+
 Scene parse_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+  return parse(text, source, overrides, true);
+}
+
+namespace {
+Scene parse(const std::string& text, const std::string& source, const std::vector<std::string>& overrides, bool seed) {
   json raw = json::parse(text, nullptr, false);
   if (raw.is_discarded()) {
     // Parse again with exceptions to get the position of the error.
@@ -493,6 +510,7 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
   }
   scene.resolved = resolved;
   // Typed conversion and seeding checks now, so that every error surfaces before any output.
+  if (!seed) return scene;
   try {
     if (scene.dimension == 2)
       geometry::seed_particles(make_setup<2>(scene).seeding);
@@ -504,14 +522,21 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
   return scene;
 }
 
-Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+std::string read_scene_text(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw SceneError("scene '" + path + "': cannot open the file (" +
                             (std::filesystem::exists(path) ? "not readable" : "no such file") + ")");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return parse_scene(buffer.str(), path, overrides);
+  return buffer.str();
 }
+}  // namespace
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  return parse_scene(read_scene_text(path), path, overrides);
+}
+
+Scene load_run_scene(const std::string& path) { return parse(read_scene_text(path), path, {}, false); }
 
 template <int D>
 SceneSetup<D> make_setup(const Scene& scene) {

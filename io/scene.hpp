@@ -26,7 +26,10 @@ struct Scene {
 
 // Reads a file; overrides are "key.path=value" strings (the value is JSON, or a bare string).
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
-// Same from JSON text (tests).
+// The resolved scene.json of a run folder: checked like any scene but not seeded again
+// (post-processing needs its keys and shapes, not its particles).
+Scene load_run_scene(const std::string& path);
+// Same as load_scene from JSON text (tests).
 Scene parse_scene(const std::string& text, const std::string& source = "<string>",
                   const std::vector<std::string>& overrides = {});
 

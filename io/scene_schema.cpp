@@ -174,6 +174,14 @@ std::vector<KeySpec> build() {
 
       number("output.interval", 0.0, "s", "Simulated time between frames; 0 = time.end / 50.", 0.0),
 
+      number("postprocess.cell_size", 0.0, "m", "Cell size of the orientation-tensor grid (orientation.pvd) over the moulds (the domain without moulds); 0 = one fibre length.", 0.0),
+      positive("postprocess.distance_bin", 0.005, "m", "Width of the wall-distance bins of wall_distance.csv."),
+      positive("postprocess.full_fraction", 0.98, "-", "The mould counts as full once its fill fraction reaches this (fill.csv, report).", 1.0),
+      list("postprocess.sections", false, "Sections (cut lines in 2D, planes in 3D) across which fibres are counted (sections.csv); default: each mould's mid-height and mid-width."),
+      text("postprocess.sections[].name", "", "Name used in sections.csv; default section<index>."),
+      vector("postprocess.sections[].point", json(), "m", "A point of the section."),
+      vector("postprocess.sections[].normal", json(), "-", "Normal of the section (need not be unit length)."),
+
       choice("viscosity.scheme", "implicit", {"implicit", "explicit"},
              "implicit: sparse solve, dt limited by CFL only; explicit: the paper's scheme, dt also <= alpha2 r0^2 rho / mu."),
       choice("viscosity.solver", "cg_ichol", solvers, "Linear solver of the implicit viscous system."),

@@ -6,13 +6,17 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellType.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
+#include <vtkImageData.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkCellData.h>
 #include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
@@ -105,6 +109,42 @@ void write_vtp(const std::filesystem::path& path, const FibreFrame& frame) {
   write_xml<vtkXMLPolyDataWriter>(path, fibres);
 }
 
+const PointArray* ImageFrame::find(const std::string& name) const {
+  for (const auto& a : cell_arrays)
+    if (a.name == name) return &a;
+  return nullptr;
+}
+
+void write_vti(const std::filesystem::path& path, const ImageFrame& frame) {
+  vtkNew<vtkImageData> image;
+  const int nz = frame.dimension == 2 ? 0 : frame.cells[2];
+  image->SetExtent(0, frame.cells[0], 0, frame.cells[1], 0, nz);
+  image->SetOrigin(frame.origin.data());
+  image->SetSpacing(frame.spacing, frame.spacing, frame.spacing);
+  const int n = frame.cell_count();
+  if (image->GetNumberOfCells() != n) throw std::logic_error("write_vti: cell count does not match the extent");
+  for (const auto& array : frame.cell_arrays) {
+    if (static_cast<int>(array.values.size()) != n * array.components)
+      throw std::logic_error("write_vti: array '" + array.name + "' has the wrong size");
+    vtkNew<vtkDoubleArray> data;
+    data->SetName(array.name.c_str());
+    data->SetNumberOfComponents(array.components);
+    data->SetNumberOfTuples(n);
+    std::copy(array.values.begin(), array.values.end(), data->GetPointer(0));
+    image->GetCellData()->AddArray(data);
+  }
+  if (!frame.hidden.empty()) {
+    vtkNew<vtkUnsignedCharArray> ghost;
+    ghost->SetName(vtkDataSetAttributes::GhostArrayName());
+    ghost->SetNumberOfTuples(n);
+    for (int c = 0; c < n; ++c) ghost->SetValue(c, frame.hidden[c] ? vtkDataSetAttributes::HIDDENCELL : 0);
+    image->GetCellData()->AddArray(ghost);
+  }
+  if (frame.find("orientation_tensor")) image->GetCellData()->SetActiveTensors("orientation_tensor");
+  if (frame.find("principal_direction")) image->GetCellData()->SetActiveVectors("principal_direction");
+  write_xml<vtkXMLImageDataWriter>(path, image);
+}
+
 PvdSeries::PvdSeries(std::filesystem::path directory, std::string stem, std::string extension)
     : directory_(std::move(directory)), stem_(std::move(stem)), extension_(std::move(extension)) {
   std::filesystem::create_directories(directory_ / stem_);
@@ -131,6 +171,12 @@ void ParticleSeries::add(const ParticleFrame& frame) {
 void FibreSeries::add(const FibreFrame& frame) {
   const std::string relative = next_file();
   write_vtp(directory_ / relative, frame);
+  record(frame.time, relative);
+}
+
+void ImageSeries::add(const ImageFrame& frame) {
+  const std::string relative = next_file();
+  write_vti(directory_ / relative, frame);
   record(frame.time, relative);
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/fibre_frame.hpp"
+#include "io/image_frame.hpp"
 #include "io/particle_frame.hpp"
 
 namespace fibresph::io {
@@ -16,6 +17,10 @@ void write_vtu(const std::filesystem::path& path, const ParticleFrame& frame);
 
 // Writes fibres as a polydata of line cells (one per fibre) with their cell arrays.
 void write_vtp(const std::filesystem::path& path, const FibreFrame& frame);
+
+// Writes a field on a regular grid as image data with cell arrays; hidden cells are marked in
+// vtkGhostType (HIDDENCELL), which ParaView and VTK's filters respect.
+void write_vti(const std::filesystem::path& path, const ImageFrame& frame);
 
 struct PvdEntry {
   double time;
@@ -53,6 +58,12 @@ class FibreSeries : public PvdSeries {
  public:
   FibreSeries(std::filesystem::path directory, std::string stem) : PvdSeries(std::move(directory), std::move(stem), "vtp") {}
   void add(const FibreFrame& frame);
+};
+
+class ImageSeries : public PvdSeries {
+ public:
+  ImageSeries(std::filesystem::path directory, std::string stem) : PvdSeries(std::move(directory), std::move(stem), "vti") {}
+  void add(const ImageFrame& frame);
 };
 
 }  // namespace fibresph::io

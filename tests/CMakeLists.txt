@@ -27,3 +27,22 @@ fibresph_test(test_validation LABEL validation
                       validation/test_stiff_block.cpp validation/test_casting_fill.cpp
                       validation/test_fibre_couette.cpp
               LIBS fibresph_io fibresph_postproc)
+fibresph_test(test_postproc SOURCES postproc/test_orientation_field.cpp postproc/test_fibre_statistics.cpp
+                                    postproc/test_render_report.cpp
+              LIBS fibresph_render ${VTK_LIBRARIES})
+add_dependencies(test_postproc fibresph)
+
+# ParaView (pvbatch with its Python modules; ../shared/TOOLCHAIN.md) opens a run with
+# postproc/paraview/open_run.py. Registered only where both are installed: Debian's paraview
+# (+700 MB) is not part of scripts/setup.sh, so CI does not run it.
+find_program(PVBATCH_EXECUTABLE pvbatch)
+find_path(PARAVIEW_PYTHON_DIR paraview/simple.py PATHS /usr/lib/python3/dist-packages ENV FIBRESPH_PARAVIEW_PYTHONPATH)
+if(PVBATCH_EXECUTABLE AND PARAVIEW_PYTHON_DIR)
+  add_test(NAME ParaView.OpenRunScriptSavesAScreenshot
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/postproc/paraview_open_run.sh $<TARGET_FILE:fibresph> ${PROJECT_SOURCE_DIR}
+                   ${PVBATCH_EXECUTABLE} ${PARAVIEW_PYTHON_DIR})
+  set_tests_properties(ParaView.OpenRunScriptSavesAScreenshot PROPERTIES LABELS unit ENVIRONMENT "OMP_NUM_THREADS=1")
+  message(STATUS "ParaView script test: pvbatch ${PVBATCH_EXECUTABLE}, modules in ${PARAVIEW_PYTHON_DIR}")
+else()
+  message(STATUS "ParaView script test not registered: needs pvbatch and ParaView's Python modules (see README)")
+endif()

@@ -1,0 +1,77 @@
+#include "postproc/plots.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <vtkAxis.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextScene.h>
+#include <vtkContextView.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+#include <vtkWindowToImageFilter.h>
+
+#include "io/atomic_file.hpp"
+
+namespace fibresph::postproc {
+
+void write_plot(const std::filesystem::path& png, const PlotSpec& plot) {
+  vtkNew<vtkContextView> view;
+  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetSize(plot.width, plot.height);
+  vtkNew<vtkChartXY> chart;
+  view->GetScene()->AddItem(chart);
+  chart->SetTitle(plot.title);
+  chart->GetTitleProperties()->SetFontSize(18);
+  chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(plot.x_title);
+  chart->GetAxis(vtkAxis::LEFT)->SetTitle(plot.y_title);
+  if (plot.log_y) chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
+  chart->SetShowLegend(plot.curves.size() > 1);
+  // Colour-blind-safe line colours (Okabe & Ito).
+  const unsigned char colours[][3] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115}, {204, 121, 167}, {230, 159, 0}, {86, 180, 233}};
+  std::vector<vtkSmartPointer<vtkTable>> tables;
+  for (std::size_t c = 0; c < plot.curves.size(); ++c) {
+    const auto& curve = plot.curves[c];
+    vtkNew<vtkDoubleArray> x, y;
+    x->SetName(plot.x_title.c_str());
+    y->SetName(curve.name.c_str());
+    for (std::size_t i = 0; i < curve.x.size() && i < curve.y.size(); ++i) {
+      if (std::isnan(curve.x[i]) || std::isnan(curve.y[i]) || (plot.log_y && !(curve.y[i] > 0.0))) continue;
+      x->InsertNextValue(curve.x[i]);
+      y->InsertNextValue(curve.y[i]);
+    }
+    if (x->GetNumberOfTuples() == 0) continue;
+    auto table = vtkSmartPointer<vtkTable>::New();
+    table->AddColumn(x);
+    table->AddColumn(y);
+    tables.push_back(table);
+    vtkPlot* line = chart->AddPlot(x->GetNumberOfTuples() > 1 ? vtkChart::LINE : vtkChart::POINTS);
+    line->SetInputData(table, 0, 1);
+    const auto* rgb = colours[c % 6];
+    line->SetColor(rgb[0], rgb[1], rgb[2], 255);
+    line->SetWidth(2.5);
+  }
+  view->GetRenderWindow()->Render();
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(view->GetRenderWindow());
+  capture->ReadFrontBufferOff();
+  capture->Update();
+  io::write_atomically(png, [&](const std::filesystem::path& temporary) {
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetFileName(temporary.c_str());
+    writer->SetInputConnection(capture->GetOutputPort());
+    writer->Write();
+    if (writer->GetErrorCode() != 0) throw std::runtime_error("PNG writer failed for '" + png.string() + "'");
+  });
+}
+
+}  // namespace fibresph::postproc

@@ -1,0 +1,35 @@
+#pragma once
+// Debian's VTK renders only through an X server (no OSMesa, no EGL; ../shared/TOOLCHAIN.md). When
+// DISPLAY is unset, a command that renders starts its own Xvfb for as long as it runs, instead of
+// letting VTK abort with "bad X server connection".
+#include <stdexcept>
+#include <string>
+
+#include <sys/types.h>
+
+namespace fibresph::postproc {
+
+class DisplayError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class PrivateXServer {
+ public:
+  // Starts Xvfb when DISPLAY is unset or empty and points DISPLAY at it; does nothing otherwise.
+  // Throws DisplayError, saying how to install Xvfb, when it is missing or does not start.
+  PrivateXServer();
+  ~PrivateXServer();
+  PrivateXServer(const PrivateXServer&) = delete;
+  PrivateXServer& operator=(const PrivateXServer&) = delete;
+
+  bool started() const { return pid_ > 0; }
+  const std::string& display() const { return display_; }
+
+ private:
+  void start();  // when DISPLAY is unset; throws DisplayError
+  pid_t pid_ = -1;
+  std::string display_;
+};
+
+}  // namespace fibresph::postproc
