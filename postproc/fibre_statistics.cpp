@@ -34,6 +34,7 @@ WallDistanceStatistics wall_distance_statistics(const FibreSet& fibres, const Mi
   }
   // Band areas by the midpoint rule on a grid fine against the bin width (exact for the straight
   // walls, to O(s^2) for the curved ones).
+  double cavity = 0.0, near_cavity = 0.0;
   const double s = std::min(bin_width / 10.0, std::min(hi[0] - lo[0], hi[up] - lo[up]) / 200.0);
   for (double a = lo[0] + 0.5 * s; a < hi[0]; a += s)
     for (double b = lo[up] + 0.5 * s; b < hi[up]; b += s) {
@@ -41,8 +42,12 @@ WallDistanceStatistics wall_distance_statistics(const FibreSet& fibres, const Mi
       x[0] = a;
       x[up] = b;
       if (!walls.in_cavity(x)) continue;
-      out.bins[bin_of(walls.nearest(x).distance, bin_width, bins)].cavity_area += s * s * slice_length;
+      const double d = walls.nearest(x).distance;
+      out.bins[bin_of(d, bin_width, bins)].cavity_area += s * s * slice_length;
+      cavity += s * s * slice_length;
+      if (d < near_distance) near_cavity += s * s * slice_length;
     }
+  out.near_area_share = cavity > 0.0 ? near_cavity / cavity : nan;
   double near_mix = 0.0;
   for (const auto& x : mix.positions) {
     if (!walls.in_cavity(x)) continue;

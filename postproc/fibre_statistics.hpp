@@ -35,6 +35,7 @@ struct WallDistanceStatistics {
   // and the mix's share there, the numbers behind "fibres gather near walls".
   double near_distance = 0.0;
   double near_fibre_share = 0.0, near_mix_share = 0.0;
+  double near_area_share = 0.0;  // of the moulds' area (volume) there, full or not
 };
 
 // Fibres count by their centre; only fibres and mix inside a mould cavity count. `slice_length`

@@ -102,6 +102,7 @@ std::vector<KeyNumber> key_numbers(const RunDescription& run, const PostprocessS
     keys.push_back({"fibres_in_moulds", "Fibres in the moulds at the end", shown("%.0f", last("fibres_in_moulds")), "fibre_history.csv", last("fibres_in_moulds")});
     keys.push_back({"near_wall_fibre_share", "Fibres within one fibre length of a wall or cut-out", shown("%.1f %%", 100 * last("near_wall_fibre_share")), "fibre_history.csv", last("near_wall_fibre_share")});
     keys.push_back({"near_wall_mix_share", "Mix there (the share fibres would have if spread evenly)", shown("%.1f %%", 100 * last("near_wall_mix_share")), "fibre_history.csv", last("near_wall_mix_share")});
+    keys.push_back({"near_wall_area_share", "Mould area (volume) there", shown("%.1f %%", 100 * last("near_wall_area_share")), "fibre_history.csv", last("near_wall_area_share")});
     const char* axes[] = {"x", "y", "z"};
     for (int k = 0; k < run.dimension; ++k) {
       const std::string column = std::string("orientation_factor_") + axes[k];
@@ -119,7 +120,8 @@ void write_report(const RunDescription& run, const PostprocessSummary& summary, 
       << escape(run.scene.name) << "</title>\n<style>\n"
       << "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222;line-height:1.4}\n"
       << "table{border-collapse:collapse;margin:0.5em 0 1.5em}td,th{border:1px solid #bbb;padding:3px 8px;text-align:left}\n"
-      << "th{background:#eee}figure{margin:1em 0}img{max-width:100%;border:1px solid #ccc}figcaption{font-size:90%;color:#555}\n"
+      << "th{background:#eee}td{overflow-wrap:anywhere}img{max-width:100%;border:1px solid #ccc}\n"
+      << "figure{display:inline-block;vertical-align:top;width:48%;margin:0.5em 1% 1em 0}figcaption{font-size:90%;color:#555}\n"
       << "</style>\n</head>\n<body>\n";
   out << "<h1>" << escape(run.scene.name) << "</h1>\n";
   if (s.contains("description") && !s["description"].get<std::string>().empty())

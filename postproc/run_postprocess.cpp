@@ -53,7 +53,7 @@ FibreSnapshot fibre_snapshot(const FibreSet& fibres, const MixSample& mix, const
     for (int i = 0; i < fibres.size(); ++i) directions.push_back(fibres.direction(i));
     s.fibres_in_moulds = fibres.size();
     s.orientation_factor = orientation_statistics(fibres.dimension, directions).orientation_factor;
-    s.near_fibre_share = s.near_mix_share = std::nan("");
+    s.near_fibre_share = s.near_mix_share = s.near_area_share = std::nan("");
     return s;
   }
   // One bin as wide as the fibre length is enough for the shares near walls.
@@ -61,6 +61,7 @@ FibreSnapshot fibre_snapshot(const FibreSet& fibres, const MixSample& mix, const
   s.fibres_in_moulds = w.fibres_in_moulds;
   s.near_fibre_share = w.near_fibre_share;
   s.near_mix_share = w.near_mix_share;
+  s.near_area_share = w.near_area_share;
   std::vector<Eigen::Vector3d> directions;
   for (int i = 0; i < fibres.size(); ++i)
     if (walls.in_cavity(fibres.centre(i))) directions.push_back(fibres.direction(i));
@@ -113,11 +114,12 @@ PostprocessSummary postprocess_run(const RunDescription& run, bool write_orienta
     if (images) out.written.push_back("orientation.pvd");
 
     std::ostringstream history;
-    history << "time,fibres_in_moulds,near_wall_fibre_share,near_wall_mix_share";
+    history << "time,fibres_in_moulds,near_wall_fibre_share,near_wall_mix_share,near_wall_area_share";
     for (int k = 0; k < run.dimension; ++k) history << ",orientation_factor_" << axes[k];
     history << ",max_length_error\n";
     for (const auto& s : out.fibre_history) {
-      std::vector<double> row{s.time, static_cast<double>(s.fibres_in_moulds), s.near_fibre_share, s.near_mix_share};
+      std::vector<double> row{s.time, static_cast<double>(s.fibres_in_moulds), s.near_fibre_share, s.near_mix_share,
+                              s.near_area_share};
       for (int k = 0; k < run.dimension; ++k) row.push_back(s.orientation_factor[k]);
       row.push_back(s.max_length_error);
       history << join(row);

@@ -20,6 +20,7 @@ struct FibreSnapshot {
   double time = 0.0;
   int fibres_in_moulds = 0;
   double near_fibre_share = 0.0, near_mix_share = 0.0;  // within one fibre length of a wall
+  double near_area_share = 0.0;                         // of the moulds' area there
   Eigen::Vector3d orientation_factor = Eigen::Vector3d::Zero();  // <|p_k|> of the fibres in the moulds
   double max_length_error = 0.0;
 };

@@ -81,6 +81,8 @@ TEST(WallDistanceStatistics, HandBuiltFibresLandInTheirBins) {
   EXPECT_NEAR(s.near_fibre_share, 2.0 / 3.0, 1e-15);
   // The lattice's mix within 30 mm of the sides and floor: all but 28 x 34 of its 1600 particles.
   EXPECT_NEAR(s.near_mix_share, (1600.0 - 28 * 34) / 1600.0, 1e-12);
+  // The mould's area within 30 mm of its sides and floor: 1 - 0.14 x 0.17 / 0.04.
+  EXPECT_NEAR(s.near_area_share, 1.0 - 0.14 * 0.17 / 0.04, 1e-3);
   double share = 0.0;
   for (const auto& b : s.bins) share += b.mix_share;
   EXPECT_NEAR(share, 1.0, 1e-12);

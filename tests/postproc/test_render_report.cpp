@@ -100,10 +100,34 @@ TEST_F(RunFolder, RendersWithoutADisplay) {
   EXPECT_EQ(picture.height, 240);
 }
 
-TEST_F(RunFolder, BadRenderArgumentsAreRefused) {
-  EXPECT_EQ(shell(binary() + " render " + dir().string() + " --color-by temperature --quiet 2>/dev/null"), 2);
-  EXPECT_EQ(shell(binary() + " render " + dir().string() + " --size 12by3 --quiet 2>/dev/null"), 2);
-  EXPECT_EQ(shell(binary() + " render /nonexistent/run --quiet 2>/dev/null"), 2);
+// Exit status and what the command said on stderr.
+std::pair<int, std::string> run_capturing(const std::string& arguments) {
+  FILE* pipe = popen((binary() + " " + arguments + " 2>&1").c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
+  const int status = pclose(pipe);
+  return {WEXITSTATUS(status), output};
+}
+
+TEST_F(RunFolder, BadArgumentsAndFoldersAreRefusedByName) {
+  struct Case {
+    std::string arguments, expected;
+  };
+  const fs::path empty = dir() / "not_a_run";
+  fs::create_directories(empty);
+  const std::vector<Case> cases{
+      {"render " + dir().string() + " --color-by temperature", "--color-by 'temperature'"},
+      {"render " + dir().string() + " --size 12by3", "--size '12by3'"},
+      {"render /nonexistent/run", "'/nonexistent/run': no such run folder"},
+      {"postprocess /nonexistent/run", "'/nonexistent/run': no such run folder"},
+      {"report " + empty.string(), "has no scene.json"},
+  };
+  for (const auto& c : cases) {
+    const auto [status, output] = run_capturing(c.arguments);
+    EXPECT_EQ(status, 2) << c.arguments;
+    EXPECT_NE(output.find(c.expected), std::string::npos) << c.arguments << ": " << output;
+  }
 }
 
 // A hand-made frame in a copy of the run: slow mix on the left (0.2 m/s), fast on the right
@@ -202,7 +226,7 @@ TEST_F(RunFolder, ReportReferencesExistingFilesAndQuotesTheCsvNumbers) {
     const auto table = io::read_csv(dir() / csv);
     return table.values(column).back();
   };
-  for (const char* key : {"near_wall_fibre_share", "near_wall_mix_share", "orientation_factor_x", "orientation_factor_y",
+  for (const char* key : {"near_wall_fibre_share", "near_wall_mix_share", "near_wall_area_share", "orientation_factor_x", "orientation_factor_y",
                           "fibres_in_moulds"}) {
     ASSERT_TRUE(quoted.count(key)) << key;
     EXPECT_DOUBLE_EQ(quoted[key], last("fibre_history.csv", key)) << key;
