@@ -1,5 +1,6 @@
 // fibresph: the command line. Thin: parses arguments, calls one function per verb, maps failures
-// to exit codes (0 success, 1 internal error, 2 bad input, 3 unstable run, 4 no display to render on).
+// to exit codes (0 success, 1 internal error, 2 bad input, 3 unstable run, 4 no display to render on,
+// 130 stopped by a signal after writing a checkpoint).
 #include <cstdio>
 #include <exception>
 
@@ -24,6 +25,17 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   run_cmd->add_flag("--quiet", run.quiet, "No progress output");
   run_cmd->add_flag("--overwrite", run.overwrite, "Replace a previous run in the output folder");
+  run_cmd->add_option("--checkpoint-every", run.checkpoint_every,
+                      "Wall-clock seconds between checkpoints (DIR/checkpoint/), besides the one at every frame")
+      ->check(CLI::PositiveNumber);
+
+  fibresph::app::ResumeOptions resume;
+  auto* resume_cmd = cli.add_subcommand("resume", "Continue a stopped or killed run from its newest valid checkpoint");
+  resume_cmd->add_option("dir", resume.dir, "Run folder")->required();
+  resume_cmd->add_option("--threads", resume.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  resume_cmd->add_flag("--quiet", resume.quiet, "No progress output");
+  resume_cmd->add_option("--checkpoint-every", resume.checkpoint_every, "Wall-clock seconds between checkpoints")
+      ->check(CLI::PositiveNumber);
 
   fibresph::app::PostprocessOptions post;
   auto* post_cmd = cli.add_subcommand(
@@ -62,6 +74,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run_cmd) return fibresph::app::run_command(run);
+    if (*resume_cmd) return fibresph::app::resume_command(resume);
     if (*post_cmd) return fibresph::app::postprocess_command(post);
     if (*render_cmd) return fibresph::app::render_command(render);
     if (*report_cmd) return fibresph::app::report_command(report);

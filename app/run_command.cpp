@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -9,6 +10,7 @@
 
 #include "app/progress.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/metrics.hpp"
 #include "io/scene.hpp"
 #include "io/vtk_writers.hpp"
@@ -24,17 +26,40 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Writes frames and metrics of a running simulation into the run folder.
+// SIGINT / SIGTERM: finish the step, write the frame and a checkpoint, exit 130.
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void request_stop(int signal) { stop_signal = signal; }
+
+void install_stop_handlers() {
+  stop_signal = 0;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+}
+
+// Writes frames, metrics and checkpoints of a running simulation into the run folder.
 template <int D>
 class RunFolderWriter final : public SimulationObserver<D> {
  public:
   // Extra metrics.csv columns, computed from the particles after every step (a casting's fill).
   using ExtraColumns = std::function<std::vector<double>(const ParticleSet<D>&, const StepRecord&)>;
 
+  // `resume_time` >= 0: a resumed run, whose series and metrics go on after that time.
   RunFolderWriter(const fs::path& dir, const Domain<D>& domain, const postproc::RunDescription& run, Progress& progress,
-                  std::vector<std::string> extra_names = {}, ExtraColumns extra = {})
-      : series_(dir, "particles"), metrics_(dir / "metrics.csv", std::move(extra_names)), extra_(std::move(extra)),
-        progress_(progress), dir_(dir), domain_(domain), run_(run) {}
+                  double checkpoint_every, double resume_time, std::vector<std::string> extra_names = {},
+                  ExtraColumns extra = {})
+      : series_(dir, "particles"),
+        metrics_(dir / "metrics.csv", std::move(extra_names), resume_time >= 0.0),
+        extra_(std::move(extra)), progress_(progress), dir_(dir), domain_(domain), run_(run), checkpoints_(dir),
+        checkpoint_every_(checkpoint_every) {
+    if (resume_time < 0.0) return;
+    series_.resume(resume_time);
+    if (fs::exists(dir_ / "fibres.pvd")) {
+      fibre_series_ = std::make_unique<io::FibreSeries>(dir_, "fibres");
+      fibre_series_->resume(resume_time);
+      orientation_series_ = std::make_unique<io::ImageSeries>(dir_, "orientation");
+      orientation_series_->resume(resume_time);
+    }
+  }
   void on_step(const ParticleSet<D>& particles, const StepRecord& r) override {
     metrics_.write(r, extra_ ? extra_(particles, r) : std::vector<double>{});
     progress_.update(r.time, r.step, r.dt, r.wall_seconds);
@@ -55,7 +80,16 @@ class RunFolderWriter final : public SimulationObserver<D> {
       orientation_series_->add(postproc::orientation_image(field, r.time));
     }
   }
+  bool checkpoint_due() override {
+    return checkpoint_every_ > 0.0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint_).count() >= checkpoint_every_;
+  }
+  void on_checkpoint(const ParticleSet<D>& particles, const SimulationState& state) override {
+    last_checkpoint_path_ = checkpoints_.save(run_.scene.name, particles, state);
+    last_checkpoint_ = std::chrono::steady_clock::now();
+  }
+  bool stop_requested() override { return stop_signal != 0; }
   const io::ParticleSeries& series() const { return series_; }
+  const fs::path& last_checkpoint() const { return last_checkpoint_path_; }
 
  private:
   io::ParticleSeries series_;
@@ -67,13 +101,17 @@ class RunFolderWriter final : public SimulationObserver<D> {
   const postproc::RunDescription& run_;
   std::unique_ptr<io::FibreSeries> fibre_series_;  // only for a scene with fibres
   std::unique_ptr<io::ImageSeries> orientation_series_;
+  io::CheckpointStore checkpoints_;
+  double checkpoint_every_;
+  std::chrono::steady_clock::time_point last_checkpoint_ = std::chrono::steady_clock::now();
+  fs::path last_checkpoint_path_;
 };
 
 // A folder that holds a previous run is only reused with --overwrite.
 void prepare_folder(const fs::path& dir, bool overwrite) {
   const char* owned[] = {"particles.pvd", "particles", "fibres.pvd", "fibres", "orientation.pvd", "orientation",
                          "metrics.csv", "scene.json", "fill.csv", "fibre_history.csv", "wall_distance.csv",
-                         "sections.csv", "images", "plots", "report.html"};
+                         "sections.csv", "images", "plots", "report.html", "checkpoint"};
   bool previous = false;
   for (const char* name : owned) previous = previous || fs::exists(dir / name);
   if (previous && !overwrite)
@@ -86,15 +124,31 @@ void prepare_folder(const fs::path& dir, bool overwrite) {
   fs::create_directories(dir);
 }
 
+// A new run (resume == false: seeds the scene, prepares the folder, writes scene.json) or a
+// resumed one (the newest valid checkpoint in dir).
 template <int D>
-int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& options) {
+int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& options, bool resume) {
   // Everything that can refuse the input happens before the output folder is touched.
   io::SceneSetup<D> setup;
   ParticleSet<D> particles;
+  SimulationState state;
   try {
     setup = io::make_setup<D>(scene);
-    particles = geometry::seed_particles(setup.seeding);
-    prepare_folder(dir, options.overwrite);
+    if (resume) {
+      std::vector<std::string> refused;
+      auto checkpoint = io::CheckpointStore(dir).newest_valid<D>(&refused);
+      for (const auto& why : refused) std::fprintf(stderr, "fibresph: warning: %s; using an older one\n", why.c_str());
+      if (checkpoint.scene_name != scene.name)
+        throw io::SceneError("checkpoint of scene '" + checkpoint.scene_name + "' in a run folder of scene '" + scene.name + "'");
+      particles = std::move(checkpoint.particles);
+      state = checkpoint.state;
+    } else {
+      particles = geometry::seed_particles(setup.seeding);
+      prepare_folder(dir, options.overwrite);
+    }
+  } catch (const io::CheckpointError& error) {
+    std::fprintf(stderr, "fibresph: error: %s\n", error.what());
+    return 2;
   } catch (const io::SceneError& error) {
     std::fprintf(stderr, "fibresph: error: %s\n", error.what());
     return 2;
@@ -106,11 +160,15 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
     return 2;
   }
   if (options.threads > 0) omp_set_num_threads(options.threads);
-  io::write_text_atomically(dir / "scene.json", scene.resolved.dump(2) + "\n");
+  if (!resume) io::write_text_atomically(dir / "scene.json", scene.resolved.dump(2) + "\n");
   const int count = particles.size();
   const int fluid = particles.fluid_count;
   Simulation<D> simulation(setup.settings, std::move(particles));
+  if (resume) simulation.restore(state);
   Progress progress(setup.settings.end_time, count, options.quiet);
+  if (resume)
+    progress.message("fibresph: resuming " + dir.string() + " from its checkpoint at t = " + std::to_string(state.time) +
+                     " s (step " + std::to_string(state.step) + ")");
   progress.message("fibresph: " + scene.name + " (" + std::to_string(D) + "D): " + std::to_string(fluid) +
                    " fluid" +
                    (simulation.particles().fibres.empty()
@@ -163,9 +221,14 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
       };
   }
   const auto description = postproc::describe_run(scene, dir);
-  RunFolderWriter<D> writer(dir, setup.settings.domain, description, progress, extra_names, extra);
+  // A resumed run's metrics.csv goes on after the checkpoint's row.
+  if (resume) io::truncate_metrics(dir / "metrics.csv", state.time);
+  RunFolderWriter<D> writer(dir, setup.settings.domain, description, progress, options.checkpoint_every,
+                            resume ? state.time : -1.0, extra_names, extra);
+  install_stop_handlers();
+  RunEnd end = RunEnd::end_time;
   try {
-    simulation.run(writer);
+    end = simulation.run(writer);
   } catch (const InstabilityError& error) {
     progress.finish();
     std::fprintf(stderr, "fibresph: error: %s\n", error.what());
@@ -174,6 +237,14 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
     return 3;
   }
   progress.finish();
+  if (end == RunEnd::stopped) {
+    std::fprintf(stderr,
+                 "fibresph: stopped by signal %d at t = %g s (step %ld); frame and checkpoint written (%s).\n"
+                 "fibresph: continue with: fibresph resume %s\n",
+                 static_cast<int>(stop_signal), simulation.time(), simulation.step_count(),
+                 writer.last_checkpoint().c_str(), dir.c_str());
+    return 130;
+  }
   // The run folder's statistics (fill.csv, fibre_history.csv, wall_distance.csv, sections.csv),
   // read back from the files just written, as `fibresph postprocess` would.
   postproc::postprocess_run(description, false);
@@ -199,7 +270,25 @@ int run_command(const RunOptions& options) {
     std::fprintf(stderr, "fibresph: error: %s\n", error.what());
     return 2;
   }
-  return scene.dimension == 2 ? run_scene<2>(scene, dir, options) : run_scene<3>(scene, dir, options);
+  return scene.dimension == 2 ? run_scene<2>(scene, dir, options, false) : run_scene<3>(scene, dir, options, false);
+}
+
+int resume_command(const ResumeOptions& options) {
+  io::Scene scene;
+  const fs::path dir(options.dir);
+  try {
+    if (!fs::is_regular_file(dir / "scene.json"))
+      throw io::SceneError("'" + dir.string() + "' is not a run folder (it has no scene.json)");
+    scene = io::load_run_scene((dir / "scene.json").string());
+  } catch (const io::SceneError& error) {
+    std::fprintf(stderr, "fibresph: error: %s\n", error.what());
+    return 2;
+  }
+  RunOptions run;
+  run.threads = options.threads;
+  run.quiet = options.quiet;
+  run.checkpoint_every = options.checkpoint_every;
+  return scene.dimension == 2 ? run_scene<2>(scene, dir, run, true) : run_scene<3>(scene, dir, run, true);
 }
 
 }  // namespace fibresph::app

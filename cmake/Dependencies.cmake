@@ -16,6 +16,8 @@ set_target_properties(SuiteSparse::SuiteSparse PROPERTIES
   INTERFACE_LINK_LIBRARIES "${_suitesparse_libs}")
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# CRC-32 of checkpoints (io/checkpoint).
+find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 # CGAL builds the moulds and hoppers (geometry/); found here so a missing package fails at configure.

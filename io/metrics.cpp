@@ -6,7 +6,10 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
+
+#include "io/atomic_file.hpp"
 
 namespace fibresph::io {
 
@@ -15,10 +18,11 @@ const char* MetricsWriter::header() {
          "free_surface_particles,wall_seconds,rms_speed\n";
 }
 
-MetricsWriter::MetricsWriter(const std::filesystem::path& path, std::vector<std::string> extra_columns)
+MetricsWriter::MetricsWriter(const std::filesystem::path& path, std::vector<std::string> extra_columns, bool append)
     : path_(path), extra_(extra_columns.size()) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND, 0644);
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | (append ? 0 : O_TRUNC), 0644);
   if (fd_ < 0) throw std::runtime_error("cannot open '" + path.string() + "': " + std::strerror(errno));
+  if (append) return;
   std::string h = header();
   if (!extra_columns.empty()) {
     h.pop_back();
@@ -43,6 +47,25 @@ void MetricsWriter::write(const StepRecord& r, const std::vector<double>& extra)
     length += std::snprintf(line + length, sizeof line - length, ",%.8g", value);
   length += std::snprintf(line + length, sizeof line - length, "\n");
   if (::write(fd_, line, length) != length) throw std::runtime_error("cannot write '" + path_.string() + "'");
+}
+
+void truncate_metrics(const std::filesystem::path& path, double time) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read '" + path.string() + "'");
+  std::string kept, line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    // A row a kill cut short has no newline: it goes, and so do the rows after `time`.
+    const bool complete = !in.eof();
+    if (!header) {
+      char* end = nullptr;
+      const double t = std::strtod(line.c_str(), &end);
+      if (!complete || end == line.c_str() || t > time * (1.0 + 1e-12)) continue;
+    }
+    header = false;
+    kept += line + "\n";
+  }
+  write_text_atomically(path, kept);
 }
 
 }  // namespace fibresph::io

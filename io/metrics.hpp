@@ -11,8 +11,10 @@ namespace fibresph::io {
 
 class MetricsWriter {
  public:
-  // extra_columns follow the standard ones; write() then takes one value for each.
-  explicit MetricsWriter(const std::filesystem::path& path, std::vector<std::string> extra_columns = {});
+  // extra_columns follow the standard ones; write() then takes one value for each. `append`: go on
+  // after the rows already there (a resumed run) instead of starting the file afresh.
+  explicit MetricsWriter(const std::filesystem::path& path, std::vector<std::string> extra_columns = {},
+                         bool append = false);
   ~MetricsWriter();
   MetricsWriter(const MetricsWriter&) = delete;
   MetricsWriter& operator=(const MetricsWriter&) = delete;
@@ -25,5 +27,8 @@ class MetricsWriter {
   std::filesystem::path path_;
   std::size_t extra_ = 0;
 };
+
+// Keeps the header and the rows up to `time` (a resumed run takes over from there), atomically.
+void truncate_metrics(const std::filesystem::path& path, double time);
 
 }  // namespace fibresph::io

@@ -21,6 +21,7 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include "io/atomic_file.hpp"
+#include "io/run_folder.hpp"
 
 namespace fibresph::io {
 
@@ -148,6 +149,14 @@ void write_vti(const std::filesystem::path& path, const ImageFrame& frame) {
 PvdSeries::PvdSeries(std::filesystem::path directory, std::string stem, std::string extension)
     : directory_(std::move(directory)), stem_(std::move(stem)), extension_(std::move(extension)) {
   std::filesystem::create_directories(directory_ / stem_);
+}
+
+void PvdSeries::resume(double time) {
+  entries_.clear();
+  if (std::filesystem::exists(pvd_path()))
+    for (const auto& e : read_pvd(pvd_path()))
+      if (e.time <= time * (1.0 + 1e-12)) entries_.push_back(e);
+  write_pvd(pvd_path(), entries_);
 }
 
 std::string PvdSeries::next_file() const {

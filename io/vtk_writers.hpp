@@ -36,6 +36,9 @@ class PvdSeries {
   PvdSeries(std::filesystem::path directory, std::string stem, std::string extension);
   const std::vector<PvdEntry>& entries() const { return entries_; }
   std::filesystem::path pvd_path() const { return directory_ / (stem_ + ".pvd"); }
+  // A resumed run: the frames written up to `time` stay listed (later ones are dropped and their
+  // files written again), and numbering goes on after them.
+  void resume(double time);
 
  protected:
   // Path of the next frame's file, relative to the .pvd's folder.

@@ -24,6 +24,7 @@ class RestCriterion {
   }
   // Time from which the fluid has been at rest (negative when it is moving).
   double resting_since() const { return resting_since_; }
+  void restore(double resting_since) { resting_since_ = resting_since; }
 
  private:
   double speed_, duration_;

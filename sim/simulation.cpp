@@ -34,7 +34,8 @@ void Simulation<D>::fill_record(const StepReport& report) {
   record_.fibre_length_error = report.fibre_length_error;
   record_.fibre_solves = report.fibre_solves;
   record_.fibre_wall_contacts = report.fibre_wall_contacts;
-  record_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  record_.wall_seconds =
+      wall_seconds_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
 }
 
 template <int D>
@@ -82,14 +83,45 @@ void Simulation<D>::advance(double until) {
 }
 
 template <int D>
-void Simulation<D>::run(SimulationObserver<D>& observer) {
+SimulationState Simulation<D>::state() const {
+  SimulationState s;
+  s.time = time_;
+  s.step = step_;
+  s.frame = frame_;
+  s.next_frame = next_frame_;
+  s.opened = opened_;
+  s.resting_since = rest_.resting_since();
+  s.pressure_initialised = stepper_.pressure_initialised();
+  s.wall_seconds = record_.wall_seconds;
+  return s;
+}
+
+template <int D>
+void Simulation<D>::restore(const SimulationState& s) {
+  time_ = s.time;
+  step_ = s.step;
+  frame_ = s.frame;
+  next_frame_ = s.next_frame;
+  opened_ = s.opened;
+  rest_.restore(s.resting_since);
+  stepper_.set_pressure_initialised(s.pressure_initialised);
+  wall_seconds_before_ = s.wall_seconds;
+  started_ = std::chrono::steady_clock::now();
+  resumed_ = true;
+}
+
+template <int D>
+RunEnd Simulation<D>::run(SimulationObserver<D>& observer) {
   const double end = settings_.end_time;
   const double interval = settings_.output_interval;
   stepper_.refresh_diagnostics();
   fill_record(StepReport{});
-  observer.on_frame(particles_, record_, false);
-  long frame = 1;
-  double next_frame = std::min(end, interval);
+  if (!resumed_) {
+    observer.on_frame(particles_, record_, false);
+    frame_ = 1;
+    next_frame_ = std::min(end, interval);
+    observer.on_checkpoint(particles_, state());
+  }
 
   VecArray<D> good_position, good_velocity;
   Eigen::VectorXd good_pressure;
@@ -101,7 +133,7 @@ void Simulation<D>::run(SimulationObserver<D>& observer) {
     good_pressure = particles_.pressure;
     good_record = record_;
     try {
-      take_step(next_frame - time_);
+      take_step(next_frame_ - time_);
     } catch (const std::exception&) {
       particles_.position = good_position;
       particles_.velocity = good_velocity;
@@ -113,17 +145,31 @@ void Simulation<D>::run(SimulationObserver<D>& observer) {
     }
     observer.on_step(particles_, record_);
     const bool at_rest = rest_.update(time_, record_.rms_speed, std::isfinite(next_gate_time()));
-    if (at_rest || time_ >= next_frame * (1.0 - 1e-12)) {
+    const bool stop = observer.stop_requested();
+    const bool frame_due = at_rest || time_ >= next_frame_ * (1.0 - 1e-12);
+    if (stop && !frame_due) {
+      // The checkpoint first: the frame's diagnostics (refresh_diagnostics) must not become part
+      // of the state a resumed run starts from, which the uninterrupted run never had.
+      observer.on_checkpoint(particles_, state());
       stepper_.refresh_diagnostics();
       observer.on_frame(particles_, record_, false);
-      ++frame;
-      next_frame = std::min(end, frame * interval);
+      return RunEnd::stopped;
     }
+    if (frame_due) {
+      stepper_.refresh_diagnostics();
+      observer.on_frame(particles_, record_, false);
+      ++frame_;
+      next_frame_ = std::min(end, frame_ * interval);
+    }
+    // A checkpoint is the state before the next step: written after the frame it goes with.
+    if (frame_due || observer.checkpoint_due()) observer.on_checkpoint(particles_, state());
     if (at_rest) {
       came_to_rest_at_ = rest_.resting_since();
-      return;
+      return RunEnd::at_rest;
     }
+    if (stop) return RunEnd::stopped;
   }
+  return RunEnd::end_time;
 }
 
 template class Simulation<2>;

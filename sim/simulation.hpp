@@ -26,6 +26,19 @@ struct StepRecord {
   double wall_seconds = 0.0;
 };
 
+// Everything of the time loop besides the particles that the next step depends on: with the
+// particle set it is a checkpoint, from which a run continues exactly as it would have.
+struct SimulationState {
+  double time = 0.0;
+  long step = 0;
+  long frame = 0;           // frames written so far
+  double next_frame = 0.0;  // time of the next frame
+  std::vector<bool> opened; // per wall: a gate already taken out
+  double resting_since = -1.0;
+  bool pressure_initialised = false;
+  double wall_seconds = 0.0;  // of the run so far, so that a resumed run's clock goes on
+};
+
 template <int D>
 class SimulationObserver {
  public:
@@ -33,16 +46,29 @@ class SimulationObserver {
   virtual void on_step(const ParticleSet<D>&, const StepRecord&) {}
   // last_good: the frame is the state before a step that went unstable.
   virtual void on_frame(const ParticleSet<D>&, const StepRecord&, bool last_good) { (void)last_good; }
+  // Asked after every step (and told after every frame): a checkpoint of this state is due.
+  virtual bool checkpoint_due() { return false; }
+  virtual void on_checkpoint(const ParticleSet<D>&, const SimulationState&) {}
+  // Asked after every step: end the run now (a signal), after a frame and a checkpoint.
+  virtual bool stop_requested() { return false; }
 };
+
+enum class RunEnd { end_time, at_rest, stopped };
 
 template <int D>
 class Simulation {
  public:
   Simulation(SimulationSettings<D> settings, ParticleSet<D> particles);
 
-  // Runs to settings.end_time, or until the fluid has come to rest (settings.rest_speed). Throws InstabilityError after handing the last good state to
-  // on_frame.
-  void run(SimulationObserver<D>& observer);
+  // Runs to settings.end_time, until the fluid has come to rest (settings.rest_speed), or until
+  // the observer asks it to stop. Throws InstabilityError after handing the last good state to
+  // on_frame. A resumed simulation (restore) goes on from its state without writing its first
+  // frame again.
+  RunEnd run(SimulationObserver<D>& observer);
+
+  SimulationState state() const;
+  // The time loop's state of a checkpoint; the particles come with the constructor.
+  void restore(const SimulationState& state);
 
   // Advances until time >= until without output (tests drive the loop this way).
   void advance(double until);
@@ -75,6 +101,10 @@ class Simulation {
   StepRecord record_;
   RestCriterion rest_;
   double came_to_rest_at_ = -1.0;
+  long frame_ = 0;
+  double next_frame_ = 0.0;
+  bool resumed_ = false;
+  double wall_seconds_before_ = 0.0;  // of the run before it was resumed
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };
 

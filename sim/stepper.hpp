@@ -45,6 +45,11 @@ class Stepper {
     if (!particles_.fibres.empty()) wall_layer_.build(particles_);
   }
 
+  // Whether the initial pressure has been computed (part of a checkpoint: a resumed run must not
+  // compute it again).
+  bool pressure_initialised() const { return pressure_initialised_; }
+  void set_pressure_initialised(bool done) { pressure_initialised_ = done; }
+
   const NeighbourList<D>& neighbours() const { return neighbours_; }
   const Kernel<D>& kernel() const { return kernel_; }
   const Eigen::VectorXd& volume() const { return volume_; }
