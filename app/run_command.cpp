@@ -88,6 +88,11 @@ class RunFolderWriter final : public SimulationObserver<D> {
     last_checkpoint_ = std::chrono::steady_clock::now();
   }
   bool stop_requested() override { return stop_signal != 0; }
+  void on_retry(const std::string& what) override {
+    progress_.message("fibresph: warning: " + what);
+    ++retries_;
+  }
+  int retries() const { return retries_; }
   const io::ParticleSeries& series() const { return series_; }
   const fs::path& last_checkpoint() const { return last_checkpoint_path_; }
 
@@ -105,13 +110,44 @@ class RunFolderWriter final : public SimulationObserver<D> {
   double checkpoint_every_;
   std::chrono::steady_clock::time_point last_checkpoint_ = std::chrono::steady_clock::now();
   fs::path last_checkpoint_path_;
+  int retries_ = 0;
 };
+
+// DIR/instability.json: what went wrong, where, and the last good state of the particles named.
+template <int D>
+fs::path write_diagnostics(const fs::path& dir, const InstabilityError& error, const ParticleSet<D>& particles) {
+  nlohmann::json d;
+  d["step"] = error.step();
+  d["time"] = error.time();
+  d["quantity"] = error.quantity();
+  d["message"] = error.what();
+  d["particles"] = nlohmann::json::array();
+  for (int i : error.particles()) {
+    if (i < 0 || i >= particles.size()) continue;
+    nlohmann::json p;
+    p["index"] = i;
+    p["kind"] = to_string(particles.kind[i]);
+    std::vector<double> x(D), u(D);
+    for (int k = 0; k < D; ++k) {
+      x[k] = particles.position(k, i);
+      u[k] = particles.velocity(k, i);
+    }
+    p["position_last_good"] = x;
+    p["velocity_last_good"] = u;
+    p["pressure_last_good"] = particles.pressure[i];
+    if (i < particles.fluid_count) p["free_surface"] = particles.free_surface[i] != 0;
+    d["particles"].push_back(p);
+  }
+  const fs::path path = dir / "instability.json";
+  io::write_text_atomically(path, d.dump(2) + "\n");
+  return path;
+}
 
 // A folder that holds a previous run is only reused with --overwrite.
 void prepare_folder(const fs::path& dir, bool overwrite) {
   const char* owned[] = {"particles.pvd", "particles", "fibres.pvd", "fibres", "orientation.pvd", "orientation",
                          "metrics.csv", "scene.json", "fill.csv", "fibre_history.csv", "wall_distance.csv",
-                         "sections.csv", "images", "plots", "report.html", "checkpoint"};
+                         "sections.csv", "images", "plots", "report.html", "checkpoint", "instability.json"};
   bool previous = false;
   for (const char* name : owned) previous = previous || fs::exists(dir / name);
   if (previous && !overwrite)
@@ -232,9 +268,19 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
   } catch (const InstabilityError& error) {
     progress.finish();
     std::fprintf(stderr, "fibresph: error: %s\n", error.what());
-    std::fprintf(stderr, "fibresph: wrote the last good frame (t = %g s) to %s\n",
-                 writer.series().entries().back().time, writer.series().pvd_path().c_str());
+    const fs::path diagnostics = write_diagnostics(dir, error, simulation.particles());
+    std::fprintf(stderr, "fibresph: wrote the last good frame (t = %g s) to %s and the particles named to %s\n",
+                 writer.series().entries().back().time, writer.series().pvd_path().c_str(), diagnostics.c_str());
     return 3;
+  } catch (const std::exception& error) {
+    // A write that failed (a full disk, a lost mount): every finished frame and the last
+    // checkpoint are whole, since each file is written under a temporary name and renamed.
+    progress.finish();
+    std::fprintf(stderr, "fibresph: error: writing the run failed at t = %g s (step %ld): %s\n", simulation.time(),
+                 simulation.step_count(), error.what());
+    std::fprintf(stderr, "fibresph: the frames listed in %s and the checkpoints in %s are whole; free space, then: "
+                 "fibresph resume %s\n", writer.series().pvd_path().c_str(), (dir / "checkpoint").c_str(), dir.c_str());
+    return 4;
   }
   progress.finish();
   if (end == RunEnd::stopped) {

@@ -591,6 +591,8 @@ SceneSetup<D> make_setup(const Scene& scene) {
   c.shifting_max = s["shifting"]["max_fraction"];
 
   c.max_speed = s["guards"]["max_speed"];
+  c.step_retries = s["guards"]["retries"];
+  c.energy_jump = s["guards"]["energy_jump"];
   if (c.max_speed == 0.0) {
     double fastest = 0.0;
     for (const auto& f : s["fluid"]) fastest = std::max(fastest, v(f["velocity"]).norm());

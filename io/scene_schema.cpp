@@ -207,6 +207,8 @@ std::vector<KeySpec> build() {
       number("guards.max_speed", 0.0, "m/s",
              "A fluid particle faster than this ends the run as unstable (exit 3); 0 = 10 x (sqrt(2 |g| L) + the fastest initial or wall speed), L the domain diagonal.",
              0.0),
+      integer("guards.retries", 3, 0, 20, "A step that fails a guard is taken again from the state before it with dt halved, up to this many times (logged), before the run ends as unstable (exit 3)."),
+      number("guards.energy_jump", 1e3, "-", "The run is unstable when the mix's kinetic energy grows by more than this factor in one step (above the energy of the mix moving at sqrt(|g| r0)).", 2.0),
 
       number("fibres.volume_fraction", 0.0, "-", "Steel fibres as a fraction of the mix volume (area in 2D, a fibre counting as the strip L d); the paper uses 0.025. 0 = no fibres (unless fibres.count is set); otherwise in (0, 0.2].", 0.0, 0.2),
       integer("fibres.count", 0, 0, 10000000, "Number of fibres, given directly (the paper exaggerated it to show the method); overrides fibres.volume_fraction. 0 = from the volume fraction."),

@@ -74,6 +74,8 @@ struct SimulationSettings {
   int laplacian_sweeps = 20;
   double laplacian_tolerance = 1e-6;  // relative change of p between sweeps
   double max_speed = 0.0;  // a fluid particle faster than this ends the run as unstable; 0 = no limit
+  int step_retries = 3;    // a failed step is taken again with dt halved, up to this many times
+  double energy_jump = 1e3;  // kinetic energy growing by more than this factor in one step is unstable
   double free_surface_threshold = 0.0;  // div r below this marks a free-surface particle; 0 = 1.5 (2D) / 2.4 (3D)
 
   bool shifting = true;  // without it a sheared ISPH lattice clusters and blows up (docs/validation.md)

@@ -3,13 +3,90 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace fibresph {
 
 template <int D>
 Simulation<D>::Simulation(SimulationSettings<D> settings, ParticleSet<D> particles)
     : settings_(std::move(settings)), particles_(std::move(particles)), stepper_(settings_, particles_),
-      rest_(settings_.rest_speed, settings_.rest_duration) {}
+      rest_(settings_.rest_speed, settings_.rest_duration) {
+  double mass = 0.0;
+  for (int a = 0; a < particles_.fluid_count; ++a) mass += particles_.mass[a];
+  energy_floor_ = 0.5 * mass * settings_.gravity.norm() * settings_.r0;
+}
+
+template <int D>
+void Simulation<D>::save(Snapshot& s) const {
+  s.position = particles_.position;
+  s.velocity = particles_.velocity;
+  s.pressure_gradient = particles_.pressure_gradient;
+  s.fibre_force = particles_.fibre_force;
+  s.pressure = particles_.pressure;
+  s.shear_rate = particles_.shear_rate;
+  s.effective_viscosity = particles_.effective_viscosity;
+  s.free_surface = particles_.free_surface;
+  s.time = time_;
+  s.step = step_;
+  s.record = record_;
+  s.pressure_initialised = stepper_.pressure_initialised();
+}
+
+template <int D>
+void Simulation<D>::restore(const Snapshot& s) {
+  particles_.position = s.position;
+  particles_.velocity = s.velocity;
+  particles_.pressure_gradient = s.pressure_gradient;
+  particles_.fibre_force = s.fibre_force;
+  particles_.pressure = s.pressure;
+  particles_.shear_rate = s.shear_rate;
+  particles_.effective_viscosity = s.effective_viscosity;
+  particles_.free_surface = s.free_surface;
+  time_ = s.time;
+  step_ = s.step;
+  record_ = s.record;
+  stepper_.set_pressure_initialised(s.pressure_initialised);
+}
+
+template <int D>
+void Simulation<D>::guarded_step(double max_dt, SimulationObserver<D>* observer) {
+  save(before_step_);
+  double limit = max_dt;
+  for (int attempt = 0;; ++attempt) {
+    try {
+      take_step(limit);
+      // A jump of the kinetic energy by orders of magnitude in one step is a blow-up on its way,
+      // before any value is non-finite.
+      const double before = std::max(before_step_.record.kinetic_energy, energy_floor_);
+      if (record_.kinetic_energy > settings_.energy_jump * before && before > 0.0) {
+        std::vector<int> fastest;
+        double top = -1.0;
+        for (int a = 0; a < particles_.fluid_count; ++a)
+          if (particles_.velocity.col(a).norm() > top) {
+            top = particles_.velocity.col(a).norm();
+            fastest = {a};
+          }
+        std::ostringstream detail;
+        detail << "E_k from " << before_step_.record.kinetic_energy << " to " << record_.kinetic_energy
+               << " in one step, more than guards.energy_jump = " << settings_.energy_jump << " times; fastest |u| = " << top
+               << " m/s";
+        throw InstabilityError(step_, time_, "kinetic energy jump", fastest, detail.str());
+      }
+      return;
+    } catch (const InstabilityError& error) {
+      const double tried = time_ > before_step_.time ? time_ - before_step_.time : std::min(limit, before_step_.record.dt);
+      restore(before_step_);
+      if (attempt >= settings_.step_retries || !(tried > 0.0)) throw;
+      limit = 0.5 * tried;
+      if (observer) {
+        std::ostringstream what;
+        what << "step " << step_ + 1 << " (t = " << time_ << " s) failed: " << error.what() << "; taking it again with dt <= "
+             << limit << " s (retry " << attempt + 1 << " of " << settings_.step_retries << ")";
+        observer->on_retry(what.str());
+      }
+    }
+  }
+}
 
 template <int D>
 void Simulation<D>::fill_record(const StepReport& report) {
@@ -78,7 +155,7 @@ template <int D>
 void Simulation<D>::advance(double until) {
   while (time_ < until * (1.0 - 1e-12)) {
     open_gates();
-    take_step(until - time_);
+    guarded_step(until - time_, nullptr);
   }
 }
 
@@ -123,24 +200,14 @@ RunEnd Simulation<D>::run(SimulationObserver<D>& observer) {
     observer.on_checkpoint(particles_, state());
   }
 
-  VecArray<D> good_position, good_velocity;
-  Eigen::VectorXd good_pressure;
-  StepRecord good_record = record_;
   while (time_ < end * (1.0 - 1e-12)) {
     open_gates();
-    good_position = particles_.position;
-    good_velocity = particles_.velocity;
-    good_pressure = particles_.pressure;
-    good_record = record_;
     try {
-      take_step(next_frame_ - time_);
+      guarded_step(next_frame_ - time_, &observer);
     } catch (const std::exception&) {
-      particles_.position = good_position;
-      particles_.velocity = good_velocity;
-      particles_.pressure = good_pressure;
-      time_ = good_record.time;
+      // guarded_step has put back the state before the step: the last good one.
       stepper_.refresh_diagnostics();
-      observer.on_frame(particles_, good_record, true);
+      observer.on_frame(particles_, record_, true);
       throw;
     }
     observer.on_step(particles_, record_);

@@ -51,6 +51,8 @@ class SimulationObserver {
   virtual void on_checkpoint(const ParticleSet<D>&, const SimulationState&) {}
   // Asked after every step: end the run now (a signal), after a frame and a checkpoint.
   virtual bool stop_requested() { return false; }
+  // A step failed a guard and is taken again with a smaller dt (what failed, and the new limit).
+  virtual void on_retry(const std::string& what) { (void)what; }
 };
 
 enum class RunEnd { end_time, at_rest, stopped };
@@ -72,8 +74,8 @@ class Simulation {
 
   // Advances until time >= until without output (tests drive the loop this way).
   void advance(double until);
-  // One step of at most max_dt, with the guards.
-  void step(double max_dt) { take_step(max_dt); }
+  // One step of at most max_dt, with the guards (and their retries with dt halved).
+  void step(double max_dt) { guarded_step(max_dt, nullptr); }
 
   const ParticleSet<D>& particles() const { return particles_; }
   ParticleSet<D>& particles() { return particles_; }
@@ -87,6 +89,22 @@ class Simulation {
 
  private:
   StepRecord take_step(double max_dt);
+  // take_step, checked by the guards; a step that fails one is taken again from the state before
+  // it with dt halved, up to settings.step_retries times, before the InstabilityError goes on
+  // (with the state before the step restored).
+  void guarded_step(double max_dt, SimulationObserver<D>* observer);
+  // What a step changes, to take it again.
+  struct Snapshot {
+    VecArray<D> position, velocity, pressure_gradient, fibre_force;
+    Eigen::VectorXd pressure, shear_rate, effective_viscosity;
+    std::vector<std::uint8_t> free_surface;
+    double time = 0.0;
+    long step = 0;
+    StepRecord record;
+    bool pressure_initialised = false;
+  };
+  void save(Snapshot& s) const;
+  void restore(const Snapshot& s);
   // Gates whose time has come leave the particle set; steps end on the next gate time.
   void open_gates();
   double next_gate_time() const;
@@ -103,6 +121,8 @@ class Simulation {
   double came_to_rest_at_ = -1.0;
   long frame_ = 0;
   double next_frame_ = 0.0;
+  Snapshot before_step_;
+  double energy_floor_ = 0.0;  // kinetic energy of the mix moving at sqrt(|g| r0)
   bool resumed_ = false;
   double wall_seconds_before_ = 0.0;  // of the run before it was resumed
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
