@@ -34,6 +34,9 @@ void install_stop_handlers() {
   stop_signal = 0;
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
+  // A file over the size limit (ulimit -f, quotas) must fail its write with EFBIG, which ends the
+  // run with exit 4 and whole files, instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
 }
 
 // Writes frames, metrics and checkpoints of a running simulation into the run folder.

@@ -66,12 +66,15 @@ double casting_wall_thickness(double r0, int layers) { return 2.0 * layers * r0;
 
 std::vector<CastingWall> casting_walls(const Casting2D& casting) {
   std::vector<CastingWall> walls;
-  for (const auto& m : casting.moulds) walls.push_back({m.name});
-  for (const auto& h : casting.hoppers) walls.push_back({h.name});
-  for (const auto& c : casting.cutouts) walls.push_back({c.name});
-  for (const auto& p : casting.polygons) walls.push_back({p.name});
-  for (const auto& h : casting.hoppers)
-    if (h.gate_open_time > 0.0) walls.push_back({h.name + "_gate", h.gate_open_time});
+  const auto infinity = std::numeric_limits<double>::infinity();
+  const auto key = [](const char* list, std::size_t i) { return std::string(list) + "." + std::to_string(i); };
+  for (std::size_t i = 0; i < casting.moulds.size(); ++i) walls.push_back({casting.moulds[i].name, infinity, key("moulds", i)});
+  for (std::size_t i = 0; i < casting.hoppers.size(); ++i) walls.push_back({casting.hoppers[i].name, infinity, key("hoppers", i)});
+  for (std::size_t i = 0; i < casting.cutouts.size(); ++i) walls.push_back({casting.cutouts[i].name, infinity, key("cutouts", i)});
+  for (std::size_t i = 0; i < casting.polygons.size(); ++i) walls.push_back({casting.polygons[i].name, infinity, key("polygons", i)});
+  for (std::size_t i = 0; i < casting.hoppers.size(); ++i)
+    if (casting.hoppers[i].gate_open_time > 0.0)
+      walls.push_back({casting.hoppers[i].name + "_gate", casting.hoppers[i].gate_open_time, key("hoppers", i) + ".gate_open_time"});
   return walls;
 }
 
@@ -111,7 +114,7 @@ CastingParticles2D build_casting(const Casting2D& casting, double r0, int layers
         solid.add(polygon);
         wall_solids[w].add(polygon);
       } catch (const std::invalid_argument& error) {
-        throw std::invalid_argument("wall '" + out.walls[w].name + "': " + error.what());
+        throw std::invalid_argument("key '" + out.walls[w].key + "' ('" + out.walls[w].name + "'): " + error.what());
       }
     }
   out.surface = solid.boundary();
@@ -137,7 +140,8 @@ CastingParticles2D build_casting(const Casting2D& casting, double r0, int layers
         area -= pi * c.radius * c.radius;
     out.mould_cavity_area += area;
   }
-  for (const auto& h : casting.hoppers) {
+  for (std::size_t index = 0; index < casting.hoppers.size(); ++index) {
+    const auto& h = casting.hoppers[index];
     std::vector<Vec<2>> fill;
     if (h.fill_height > 0.0) {
       fill = hopper_fill(h, h.fill_height, solid, loops, r0, origin);
@@ -149,8 +153,9 @@ CastingParticles2D build_casting(const Casting2D& casting, double r0, int layers
         if (fill.size() * r0 * r0 >= target) break;
       }
       if (fill.size() * r0 * r0 < target)
-        throw std::invalid_argument("hopper '" + h.name + "' holds " + std::to_string(fill.size() * r0 * r0) +
-                                    " m^2 of mix, less than the mould cavity (" + std::to_string(target) + " m^2)");
+        throw std::invalid_argument("key 'hoppers." + std::to_string(index) + "' (hopper '" + h.name + "'): it holds " +
+                                    std::to_string(fill.size() * r0 * r0) + " m^2 of mix, less than the mould cavity (" +
+                                    std::to_string(target) + " m^2); make it higher or wider, or give fill_height");
     }
     out.fluid.insert(out.fluid.end(), fill.begin(), fill.end());
   }

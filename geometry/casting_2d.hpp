@@ -15,6 +15,7 @@ namespace fibresph::geometry {
 struct CastingWall {
   std::string name;
   double removed_at = std::numeric_limits<double>::infinity();  // a gate opens (is removed) then
+  std::string key;  // the scene key that made it, for messages: "hoppers.0", "hoppers.0.gate_open_time"
 };
 
 struct CastingParticles2D {

@@ -97,7 +97,7 @@ void seed_fibres(ParticleSet<D>& particles, const FibreSeeding& fibres, double r
   if (wanted <= 0) return;
   const std::string key = fibres.count > 0 ? "fibres.count" : "fibres.volume_fraction";
   if (2 * wanted > n)
-    throw std::invalid_argument(key + ": " + std::to_string(wanted) + " fibres need " + std::to_string(2 * wanted) +
+    throw std::invalid_argument("key '" + key + "': " + std::to_string(wanted) + " fibres need " + std::to_string(2 * wanted) +
                                 " end particles, but the mix has only " + std::to_string(n) + " particles");
   const ParticleGrid<D> grid(particles, r0);
   std::mt19937_64 random(fibres.seed);
@@ -127,7 +127,7 @@ void seed_fibres(ParticleSet<D>& particles, const FibreSeeding& fibres, double r
   }
   const int placed = static_cast<int>(particles.fibres.size());
   if (placed < wanted)
-    throw std::invalid_argument(key + ": only " + std::to_string(placed) + " of " + std::to_string(wanted) +
+    throw std::invalid_argument("key '" + key + "': only " + std::to_string(placed) + " of " + std::to_string(wanted) +
                                 " fibres of length " + std::to_string(fibres.length) +
                                 " m fit in the mix (they must lie wholly inside it, without sharing an end)");
   const double mass = fibre_end_mass<D>(fibres, mix_density, r0);

@@ -83,13 +83,13 @@ ParticleSet<D> seed_particles(const SeedingInput<D>& input) {
     const auto& block = input.fluid[i];
     const auto points = lattice_points<D>(block.lower, block.upper, r0);
     if (points.empty())
-      throw std::invalid_argument("fluid[" + std::to_string(i) + "] is smaller than one particle spacing r0 = " +
+      throw std::invalid_argument("key 'fluid." + std::to_string(i) + "': the block is smaller than one particle spacing r0 = " +
                                   std::to_string(r0) + " m along some axis");
     for (const auto& x : points) {
       for (const auto& wall : input.walls)
         if (in_wall_layers(wall, x, input.layers * r0))
-          throw std::invalid_argument("fluid[" + std::to_string(i) + "] overlaps the wall layers of '" + wall.name +
-                                      "'");
+          throw std::invalid_argument("key 'fluid." + std::to_string(i) + "': the block overlaps the wall layers of '" +
+                                      wall.name + "'");
       fluid.push_back(x);
       fluid_velocity.push_back(block.velocity);
     }
@@ -134,9 +134,11 @@ ParticleSet<D> seed_particles(const SeedingInput<D>& input) {
     const Vec<2> origin(input.lattice_origin[0], input.lattice_origin[D - 1]);
     const auto casting = build_casting(input.casting, r0, input.layers, origin);
     auto section = [](const Vec<D>& x) { return Vec<2>(x[0], x[D - 1]); };
-    for (const auto& x : fluid)
+    for (std::size_t i = 0; i < fluid.size(); ++i) {
+      const auto& x = fluid[i];
       if (casting.solid.contains(section(x)) || distance_to_boundary(casting.surface, section(x)) < 0.5 * r0 * (1.0 - 1e-9))
-        throw std::invalid_argument("a fluid block reaches into a wall of the casting geometry (mould, hopper, cut-out or polygon)");
+        throw std::invalid_argument("key 'fluid': a fluid block reaches into a wall of the casting geometry (mould, hopper, cut-out or polygon)");
+    }
     const int rows = D == 2 ? 1 : static_cast<int>(std::lround(input.extrusion_length / r0));
     auto place = [&](const Vec<2>& p, int row) {
       Vec<D> x;
@@ -169,7 +171,7 @@ ParticleSet<D> seed_particles(const SeedingInput<D>& input) {
 
   if (!input.meshes.empty()) {
     if constexpr (D == 2) {
-      throw std::invalid_argument("meshes are 3D walls; a 2D wall of your own shape is a polygon");
+      throw std::invalid_argument("key 'meshes': meshes are 3D walls; a 2D wall of your own shape is a polygon");
     } else {
       const int first = static_cast<int>(input.walls.size() + casting_walls(input.casting).size());
       std::vector<Solid3D> solids;
@@ -179,7 +181,7 @@ ParticleSet<D> seed_particles(const SeedingInput<D>& input) {
         try {
           all.unite(solids.back());
         } catch (const std::invalid_argument& error) {
-          throw std::invalid_argument("mesh '" + m.name + "': " + error.what());
+          throw std::invalid_argument("key 'meshes' (mesh '" + m.name + "'): " + error.what());
         }
       }
       std::size_t kept = 0;

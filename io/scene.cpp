@@ -352,6 +352,14 @@ void finish(const std::string& source, json& s, int d) {
   const auto periodic = s["domain"]["periodic"].get<std::vector<bool>>();
   const double r0 = s["resolution"]["r0"].get<double>();
   const double support = 2.0 * s["kernel"]["h_over_r0"].get<double>() * r0;
+  {
+    double cells = 1.0;
+    for (int k = 0; k < d; ++k) cells *= std::max(hi[k] - lo[k], 0.0) / r0;
+    const double most = s["resolution"]["max_particles"].get<double>();
+    if (cells > most)
+      fail(source, "resolution.r0", "value " + show(s["resolution"]["r0"]) + " m gives up to " + show(cells) +
+                                        " particles over the domain, above resolution.max_particles = " + show(most));
+  }
   for (int k = 0; k < d; ++k) {
     if (!(hi[k] > lo[k])) fail(source, "domain.max", "value " + show(s["domain"]["max"]) + " must exceed domain.min " +
                                                         show(s["domain"]["min"]) + " on every axis");

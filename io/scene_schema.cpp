@@ -104,6 +104,7 @@ std::vector<KeySpec> build() {
       derived_vector("gravity", "m/s^2", "Body force per unit mass; default -9.81 along y (2D) or z (3D)."),
 
       positive("resolution.r0", json(), "m", "Initial particle spacing."),
+      positive("resolution.max_particles", 2e7, "", "Most particles the domain may hold at spacing r0 (domain volume / r0^D): a scene above it is refused before anything is seeded, so that a mistyped r0 cannot exhaust memory."),
 
       choice("kernel.type", "wendland_c2", {"wendland_c2", "cubic_spline"}, "Smoothing kernel (support 2h)."),
       number("kernel.h_over_r0", 1.3, "-", "Smoothing length h as a multiple of r0.", 1.0, 3.0),

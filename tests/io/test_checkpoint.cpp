@@ -246,6 +246,35 @@ TEST(Resume, SigtermStopsWithACheckpointAndExit130AndResumeFinishesTheRun) {
   fs::remove_all(dir);
 }
 
+// A full disk, simulated by a file-size limit (ulimit -f): metrics.csv grows past it in the middle
+// of a run. The run ends with exit 4 and says so; every frame listed and the newest checkpoint
+// read back whole, and resume finishes the run once there is room.
+TEST(Resume, AWriteFailureEndsWithExit4AndLeavesWholeFiles) {
+  const fs::path dir = scratch("resume_full");
+  const fs::path run = dir / "run";
+  const std::string channel = testing::example_path("poiseuille_bingham_2d.json") + " --out " + run.string() +
+                              " --set resolution.r0=0.005 --set 'domain.max=[0.05,0.07]' --set 'walls.0.max=[0.05,0.05]'"
+                              " --set 'fluid.0.max=[0.05,0.05]' --set time.end=3 --set output.interval=0.25 --threads 1 --quiet";
+  FILE* pipe = popen(("ulimit -f 128; exec " FIBRESPH_BINARY " run " + channel + " 2>&1").c_str(), "r");
+  std::string said;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe)) said += buffer;
+  EXPECT_EQ(WEXITSTATUS(pclose(pipe)), 4) << said;
+  EXPECT_NE(said.find("writing the run failed"), std::string::npos) << said;
+  EXPECT_NE(said.find("metrics.csv"), std::string::npos) << said;
+  const auto frames = read_pvd(run / "particles.pvd");
+  ASSERT_GE(frames.size(), 2u);
+  EXPECT_LT(frames.back().time, 3.0);
+  for (const auto& frame : frames) EXPECT_GT(read_vtu(run / frame.file).points, 0) << frame.file;
+  const auto checkpoint = CheckpointStore(run).newest_valid<2>();
+  EXPECT_GT(checkpoint.state.time, 0.0);
+  ASSERT_EQ(shell(FIBRESPH_BINARY " resume " + run.string() + " --threads 1 --quiet"), 0);
+  EXPECT_DOUBLE_EQ(read_pvd(run / "particles.pvd").back().time, 3.0);
+  const auto metrics = read_csv(run / "metrics.csv");  // the row cut short is gone
+  EXPECT_DOUBLE_EQ(metrics.values("time").back(), 3.0);
+  fs::remove_all(dir);
+}
+
 TEST(Resume, AFolderWithoutARunOrCheckpointIsRefused) {
   const fs::path dir = scratch("resume_none");
   EXPECT_EQ(shell(FIBRESPH_BINARY " resume " + dir.string() + " --quiet 2>/dev/null"), 2);
