@@ -220,8 +220,9 @@ int report_command(const ReportOptions& options) {
       render.color_by = "effective_viscosity";
       const fs::path png = image_dir / "report_orientation.png";
       postproc::render_frame(run, frames.size() - 1, render, png);
-      images.push_back({png, "Last frame coloured by effective viscosity [Pa s], with each orientation cell's principal "
-                             "direction (purple; longer = more aligned) over the fibres (black)."});
+      images.push_back({png, "Last frame coloured by effective viscosity [Pa s, log scale: blue = yielded, red = "
+                             "unyielded], with each orientation cell's principal direction (purple; longer = more "
+                             "aligned) over the fibres (grey)."});
     }
     const auto plots = write_plots(run, summary);
     postproc::write_report(run, summary, images, plots, run.dir / "report.html");

@@ -33,11 +33,12 @@ namespace fibresph::postproc {
 namespace fs = std::filesystem;
 
 namespace {
-vtkSmartPointer<vtkLookupTable> make_lut(double min, double max) {
+vtkSmartPointer<vtkLookupTable> make_lut(double min, double max, bool log) {
   auto lut = vtkSmartPointer<vtkLookupTable>::New();
   lut->SetHueRange(0.667, 0.0);  // blue (low) to red (high)
   lut->SetNumberOfTableValues(256);
-  lut->SetTableRange(min, max > min ? max : min + 1e-12);
+  if (log) lut->SetScaleToLog10();
+  lut->SetTableRange(min, max > min ? max : min * (1.0 + 1e-12) + 1e-12);
   lut->Build();
   return lut;
 }
@@ -122,8 +123,10 @@ double particle_value(const io::ParticleFrame& frame, const std::string& field, 
   return std::sqrt(sum);
 }
 
-std::array<unsigned char, 3> map_colour(double value, double min, double max) {
-  auto lut = make_lut(min, max);
+bool log_scaled(const std::string& field) { return field == "effective_viscosity" || field == "shear_rate"; }
+
+std::array<unsigned char, 3> map_colour(double value, double min, double max, bool log) {
+  auto lut = make_lut(min, max, log);
   double rgb[3];
   lut->GetColor(value, rgb);
   return {static_cast<unsigned char>(std::lround(255 * rgb[0])), static_cast<unsigned char>(std::lround(255 * rgb[1])),
@@ -177,7 +180,11 @@ void render_frame(const RunDescription& run, std::size_t index, const RenderOpti
     min = values.empty() ? 0.0 : *std::min_element(values.begin(), values.end());
     max = values.empty() ? 1.0 : *std::max_element(values.begin(), values.end());
   }
-  auto lut = make_lut(min, max);
+  // Viscosity spans eta to eta + m tau0 (six orders of magnitude and more), the shear rate
+  // likewise: a log scale, floored six decades below the top.
+  const bool log = log_scaled(options.color_by) && max > 0.0;
+  if (log) min = std::max(min, 1e-6 * max);
+  auto lut = make_lut(min, max, log);
 
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
@@ -250,12 +257,15 @@ void render_frame(const RunDescription& run, std::size_t index, const RenderOpti
     mix_actor->GetProperty()->RenderPointsAsSpheresOn();
     mix_actor->GetProperty()->LightingOn();
   }
-  if (!fibre_segments.empty()) renderer->AddActor(segments_actor(fibre_segments, 0.05, 0.05, 0.05, 2.5));
-  if (!field_segments.empty()) renderer->AddActor(segments_actor(field_segments, 0.55, 0.0, 0.35, 4.0));
+  // With the orientation field the fibres step back (light grey) behind its principal directions.
+  if (!fibre_segments.empty())
+    renderer->AddActor(options.orientation ? segments_actor(fibre_segments, 0.55, 0.55, 0.55, 1.5)
+                                           : segments_actor(fibre_segments, 0.05, 0.05, 0.05, 2.5));
+  if (!field_segments.empty()) renderer->AddActor(segments_actor(field_segments, 0.45, 0.0, 0.45, 5.0));
 
   vtkNew<vtkScalarBarActor> bar;
   bar->SetLookupTable(lut);
-  bar->SetTitle((options.color_by + " [" + field_unit(options.color_by) + "]").c_str());
+  bar->SetTitle((options.color_by + " [" + field_unit(options.color_by) + "]" + (log ? ", log" : "")).c_str());
   bar->SetNumberOfLabels(5);
   bar->SetLabelFormat("%-#6.3g");
   bar->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();

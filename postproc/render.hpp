@@ -27,8 +27,10 @@ std::string field_unit(const std::string& field);
 // The value a particle shows when coloured by `field` (the magnitude for velocity).
 double particle_value(const io::ParticleFrame& frame, const std::string& field, int index);
 
-// The colour the map gives `value` over [min, max], as 8-bit RGB.
-std::array<unsigned char, 3> map_colour(double value, double min, double max);
+// The colour the map gives `value` over [min, max] (log10 scale with `log`), as 8-bit RGB.
+std::array<unsigned char, 3> map_colour(double value, double min, double max, bool log = false);
+// Fields drawn on a log scale (effective_viscosity, shear_rate).
+bool log_scaled(const std::string& field);
 
 // Renders frame `index` of the run (its particles, and the fibres and orientation field of the
 // same time when the run has them) to a PNG, written atomically.
