@@ -1,0 +1,95 @@
+// Numerical stability on hard cases (issue 7): the paper's square casting at coarse resolution
+// (r0 = 10 mm, UHPSCC1 unless said) runs to its end without tripping a guard (non-finite values,
+// particles leaving the domain, failed solves, runaway speed, an energy jump), without leaking a
+// particle into a wall, and with its mass exact, for a stiff and a soft regularisation, a yield
+// stress so high that nothing flows, a paste a thousand times more viscous than the mix, an outlet
+// only 3 r0 wide and fibres at 10 % by volume. The dt reached and the solver iterations go to the
+// test's properties (ctest's XML) for the benchmark report.
+#include <gtest/gtest.h>
+
+#include "postproc/casting_metrics.hpp"
+#include "support/scene_runner.hpp"
+
+namespace fibresph {
+namespace {
+
+struct HardCase {
+  std::string name;
+  std::vector<std::string> overrides;
+  double end = 1.5;
+  friend void PrintTo(const HardCase& c, std::ostream* os) { *os << c.name; }
+};
+
+struct Tally : SimulationObserver<2> {
+  explicit Tally(const postproc::CastingMetrics& m) : metrics(m) {}
+  void on_step(const ParticleSet<2>& particles, const StepRecord& r) override {
+    ++steps;
+    ppe += r.ppe_iterations;
+    viscous += r.viscous_iterations;
+    max_speed = std::max(max_speed, r.max_speed);
+    last = r;
+    if (steps % 10 == 0) most_leaked = std::max(most_leaked, metrics.sample(particles).leaked);
+  }
+  void on_retry(const std::string&) override { ++retries; }
+  const postproc::CastingMetrics& metrics;
+  long steps = 0, ppe = 0, viscous = 0;
+  int most_leaked = 0, retries = 0;
+  double max_speed = 0.0;
+  StepRecord last;
+};
+
+class HardCases : public ::testing::TestWithParam<HardCase> {};
+
+TEST_P(HardCases, RunToTheEndWithoutTrippingAGuard) {
+  const auto& c = GetParam();
+  auto overrides = c.overrides;
+  overrides.push_back("time.end=" + std::to_string(c.end));
+  overrides.push_back("time.rest_speed=0");  // run the whole time, even when the mix rests
+  if (std::none_of(overrides.begin(), overrides.end(), [](const std::string& o) { return o.rfind("resolution.r0", 0) == 0; }))
+    overrides.push_back("resolution.r0=0.01");
+  const io::Scene scene = io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), overrides);
+  auto setup = io::make_setup<2>(scene);
+  Simulation<2> sim(setup.settings, geometry::seed_particles(setup.seeding));
+  const postproc::CastingMetrics metrics(setup.seeding.casting, setup.seeding.r0, setup.seeding.layers,
+                                         setup.settings.domain.lower, setup.settings.domain.upper);
+  const int fluid = sim.particles().fluid_count;
+  const double mass = sim.particles().mass.head(fluid).sum();
+  Tally tally(metrics);
+  ASSERT_NO_THROW(sim.run(tally));
+  EXPECT_NEAR(sim.time(), c.end, 1e-9);
+  EXPECT_EQ(tally.most_leaked, 0);
+  EXPECT_EQ(metrics.sample(sim.particles()).leaked, 0);
+  EXPECT_EQ(sim.particles().fluid_count, fluid);
+  EXPECT_EQ(sim.particles().mass.head(fluid).sum(), mass);
+  RecordProperty("steps", static_cast<int>(tally.steps));
+  RecordProperty("mean_dt", testing::scientific(sim.time() / tally.steps));
+  RecordProperty("ppe_iterations_per_step", testing::scientific(static_cast<double>(tally.ppe) / tally.steps));
+  RecordProperty("viscous_iterations_per_step", testing::scientific(static_cast<double>(tally.viscous) / tally.steps));
+  RecordProperty("retries", tally.retries);
+  RecordProperty("max_speed", testing::scientific(tally.max_speed));
+  RecordProperty("fill_fraction", testing::scientific(metrics.sample(sim.particles()).mould_fill_fraction));
+  if (c.name == "yield_stress_holds_everything") {
+    // tau0 = 5000 Pa holds the whole hopper: no mix reaches the mould. The mix is at rest by the
+    // paper scenes' own criterion (rms speed below 1 cm/s), but not still: particles next to the
+    // sloping hopper walls creep up along them at 1-2 cm/s (rms 3-6 mm/s over the mix), the
+    // spurious wall creep that also keeps the settled casting heaps from coming to rest (an open
+    // defect, docs/validation.md). Regularised Bingham creep would be about 1e-6 m/s here.
+    EXPECT_EQ(metrics.sample(sim.particles()).mould_fill_fraction, 0.0);
+    EXPECT_LT(tally.last.rms_speed, 0.01);
+  } else {
+    EXPECT_GT(metrics.sample(sim.particles()).mould_fill_fraction, 0.05) << "the mix has not reached the mould";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Casting, HardCases,
+    ::testing::Values(HardCase{"stiff_regularisation_m_1e7", {"material.m=1e7"}},
+                      HardCase{"soft_regularisation_m_1e2", {"material.m=100"}},
+                      HardCase{"yield_stress_holds_everything", {"material.tau0=5000"}, 0.5},
+                      HardCase{"paste_eta_1000", {"material.eta=1000"}},
+                      HardCase{"outlet_3_r0_wide", {"hoppers.0.outlet_width=0.03", "hoppers.0.height=0.35", "domain.max=[0.35,0.7]"}},
+                      HardCase{"fibres_at_10_percent", {"resolution.r0=0.005", "fibres.volume_fraction=0.1"}, 0.5}),
+    [](const auto& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace fibresph
