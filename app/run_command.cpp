@@ -163,6 +163,29 @@ void prepare_folder(const fs::path& dir, bool overwrite) {
   fs::create_directories(dir);
 }
 
+// Before the run: the folder takes a file, and has room for the first frames and checkpoints. A
+// frame holds about 100 bytes per particle before compression, a checkpoint about 200: three of
+// each.
+void check_room(const fs::path& dir, int particles) {
+  const fs::path probe = dir / ".fibresph_write_test";
+  {
+    std::FILE* f = std::fopen(probe.c_str(), "w");
+    const bool ok = f && std::fputs("test\n", f) >= 0;
+    if (f) std::fclose(f);
+    fs::remove(probe);
+    if (!ok) throw io::SceneError("output folder '" + dir.string() + "' is not writable");
+  }
+  const double needed = 3.0 * particles * (100.0 + 200.0);
+  const auto space = fs::space(dir);
+  if (static_cast<double>(space.available) < needed)
+  {
+    char text[200];
+    std::snprintf(text, sizeof text, "' has %.1f MB free; the first frames and checkpoints of %d particles need about %.1f MB",
+                  static_cast<double>(space.available) / 1e6, particles, needed / 1e6);
+    throw io::SceneError("output folder '" + dir.string() + text);
+  }
+}
+
 // A new run (resume == false: seeds the scene, prepares the folder, writes scene.json) or a
 // resumed one (the newest valid checkpoint in dir).
 template <int D>
@@ -184,6 +207,7 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
     } else {
       particles = geometry::seed_particles(setup.seeding);
       prepare_folder(dir, options.overwrite);
+      check_room(dir, particles.size());
     }
   } catch (const io::CheckpointError& error) {
     std::fprintf(stderr, "fibresph: error: %s\n", error.what());
