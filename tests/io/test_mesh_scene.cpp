@@ -3,7 +3,11 @@
 // wall is refused naming the key.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -58,6 +62,58 @@ TEST(MeshScene, MeshesAreThreeDimensional) {
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("key 'meshes.0'"), std::string::npos) << e.what();
   }
+}
+
+// Damaged mesh files (issue 7's fuzzing of mesh input): truncated at many points, a NaN or an
+// absurd coordinate, faces naming missing vertices, two solids sharing only an edge (not a
+// manifold), an empty file and garbage. Each is refused with a SceneError naming the key and the
+// scene, never a crash or another exception; a file that still reads whole may load.
+TEST(MeshScene, DamagedMeshFilesAreRefusedNamingTheKey) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("fibresph_test_bad_meshes_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ifstream in(std::string(FIBRESPH_SOURCE_DIR) + "/examples/meshes/duct_former.off");
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<std::pair<std::string, std::string>> files;  // name, contents
+  for (int i = 1; i <= 9; ++i) files.push_back({"truncated_" + std::to_string(i), good.substr(0, good.size() * i / 10)});
+  const auto replace_first_coordinate = [&](const std::string& with) {
+    std::istringstream lines(good);
+    std::string line, out;
+    int number = 0;
+    while (std::getline(lines, line)) {
+      if (++number == 3) line = with + line.substr(line.find(' '));
+      out += line + "\n";
+    }
+    return out;
+  };
+  files.push_back({"nan_coordinate", replace_first_coordinate("nan")});
+  files.push_back({"huge_coordinate", replace_first_coordinate("1e300")});
+  files.push_back({"inf_coordinate", replace_first_coordinate("inf")});
+  files.push_back({"missing_vertex", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 1 7\n3 0 2 3\n3 1 2 3\n"});
+  // Two tetrahedra sharing one edge: closed pieces, but the edge has four faces.
+  files.push_back({"non_manifold_edge",
+                   "OFF\n6 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 -1 0\n0 0 -1\n"
+                   "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 0 1 4\n3 0 5 1\n3 0 4 5\n3 1 5 4\n"});
+  files.push_back({"empty", ""});
+  files.push_back({"garbage", std::string("\x7f\x01solid\x00\xff\xfe garbage", 21)});
+  files.push_back({"header_only", "OFF\n"});
+  files.push_back({"negative_counts", "OFF\n-3 -1 0\n"});
+  int refused = 0;
+  for (const auto& [name, text] : files) {
+    const fs::path path = dir / (name + ".off");
+    std::ofstream(path, std::ios::binary) << text;
+    try {
+      load_scene(scene_file, {"resolution.r0=0.02", "meshes.1.file=" + path.string()});
+    } catch (const SceneError& e) {
+      ++refused;
+      EXPECT_NE(std::string(e.what()).find("meshes.1"), std::string::npos) << name << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find("mesh_mould_3d.json"), std::string::npos) << name << ": " << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << name << ": not a SceneError: " << e.what();
+    }
+  }
+  EXPECT_GE(refused, static_cast<int>(files.size()) - 1);  // the last tenth of the file may read whole
+  fs::remove_all(dir);
 }
 
 }  // namespace

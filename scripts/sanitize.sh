@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# The unit tests once more under AddressSanitizer and UndefinedBehaviorSanitizer (CI runs this
+# after scripts/test.sh). Builds in build-asan/ (-O1, frame pointers kept); any sanitizer report
+# fails the test it happens in. Leak checking is off: Mesa's llvmpipe and VTK's render windows
+# keep allocations to process exit that are not fibresph's.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/setup.sh
+jobs=${JOBS:-2}
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" >/dev/null
+cmake --build build-asan -j"$jobs"
+export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:detect_stack_use_after_return=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+cd build-asan
+if [[ -z "${DISPLAY:-}" ]] && command -v xvfb-run >/dev/null; then
+  exec xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j"$jobs" -L unit "$@"
+fi
+exec ctest --output-on-failure -j"$jobs" -L unit "$@"
