@@ -23,7 +23,9 @@ class Writer {
     static_assert(std::is_trivially_copyable_v<T>);
     bytes.append(reinterpret_cast<const char*>(&value), sizeof(T));
   }
-  void put_bytes(const void* data, std::size_t size) { bytes.append(static_cast<const char*>(data), size); }
+  void put_bytes(const void* data, std::size_t size) {
+    if (size > 0) bytes.append(static_cast<const char*>(data), size);  // an empty array's data() may be null
+  }
   void put_string(const std::string& s) {
     put<std::uint64_t>(s.size());
     put_bytes(s.data(), s.size());
@@ -83,6 +85,7 @@ class Reader {
   }
   void take(void* out, std::size_t n) {
     check(n);
+    if (n == 0) return;  // an empty array's data() may be null, which memcpy must not see
     std::memcpy(out, bytes_.data() + at_, n);
     at_ += n;
   }

@@ -120,7 +120,7 @@ void write_report(const RunDescription& run, const PostprocessSummary& summary, 
       << escape(run.scene.name) << "</title>\n<style>\n"
       << "body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222;line-height:1.4}\n"
       << "table{border-collapse:collapse;margin:0.5em 0 1.5em}td,th{border:1px solid #bbb;padding:3px 8px;text-align:left}\n"
-      << "th{background:#eee}td{overflow-wrap:anywhere}img{max-width:100%;border:1px solid #ccc}\n"
+      << "th{background:#eee}td{overflow-wrap:anywhere}td:first-child{white-space:nowrap}img{max-width:100%;border:1px solid #ccc}\n"
       << "figure{display:inline-block;vertical-align:top;width:48%;margin:0.5em 1% 1em 0}figcaption{font-size:90%;color:#555}\n"
       << "</style>\n</head>\n<body>\n";
   out << "<h1>" << escape(run.scene.name) << "</h1>\n";

@@ -95,7 +95,8 @@ TEST(MeshScene, DamagedMeshFilesAreRefusedNamingTheKey) {
                    "OFF\n6 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 -1 0\n0 0 -1\n"
                    "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 0 1 4\n3 0 5 1\n3 0 4 5\n3 1 5 4\n"});
   files.push_back({"empty", ""});
-  files.push_back({"garbage", std::string("\x7f\x01solid\x00\xff\xfe garbage", 21)});
+  const char garbage[] = "\x7f\x01solid\x00\xff\xfe garbage";
+  files.push_back({"garbage", std::string(garbage, sizeof garbage - 1)});
   files.push_back({"header_only", "OFF\n"});
   files.push_back({"negative_counts", "OFF\n-3 -1 0\n"});
   int refused = 0;

@@ -1,8 +1,8 @@
 // Results do not depend on the thread count beyond round-off (issue 7): the coarse square casting
-// with fibres, 0.1 s on 1 and on 2 OpenMP threads. Bitwise equality holds only for the same
-// thread count (the resume tests check that); across thread counts the OpenMP reductions of the
-// Krylov solvers sum in another order, so the two runs differ by round-off, which the step
-// sequence then carries along.
+// with fibres, 0.1 s on 1 and on 2 OpenMP threads. Measured: identical to the bit. Every OpenMP
+// loop writes per-particle entries (the only reductions count particles), and Eigen's conjugate
+// gradients sum their dot products serially, so no floating-point sum depends on the thread
+// count. The gate is the issue's 1e-9, which a parallel reduction added later would still meet.
 #include <gtest/gtest.h>
 
 #include <omp.h>
