@@ -5,6 +5,6 @@ target_include_directories(fibresph_postproc PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fibresph_postproc PUBLIC Eigen3::Eigen fibresph_geometry fibresph_io)
 
 # Pictures, plots and the HTML report: the only part of fibresph that renders (VTK through X).
-add_library(fibresph_render STATIC private_x_server.cpp render.cpp plots.cpp report.cpp)
+add_library(fibresph_render STATIC private_x_server.cpp window_png.cpp render.cpp plots.cpp report.cpp)
 target_link_libraries(fibresph_render PUBLIC fibresph_postproc PRIVATE ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS fibresph_render MODULES ${VTK_LIBRARIES})

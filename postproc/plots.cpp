@@ -10,16 +10,15 @@
 #include <vtkContextView.h>
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
-#include <vtkWindowToImageFilter.h>
 
-#include "io/atomic_file.hpp"
+#include "postproc/window_png.hpp"
+
 
 namespace fibresph::postproc {
 
@@ -60,18 +59,7 @@ void write_plot(const std::filesystem::path& png, const PlotSpec& plot) {
     line->SetColor(rgb[0], rgb[1], rgb[2], 255);
     line->SetWidth(2.5);
   }
-  view->GetRenderWindow()->Render();
-  vtkNew<vtkWindowToImageFilter> capture;
-  capture->SetInput(view->GetRenderWindow());
-  capture->ReadFrontBufferOff();
-  capture->Update();
-  io::write_atomically(png, [&](const std::filesystem::path& temporary) {
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetFileName(temporary.c_str());
-    writer->SetInputConnection(capture->GetOutputPort());
-    writer->Write();
-    if (writer->GetErrorCode() != 0) throw std::runtime_error("PNG writer failed for '" + png.string() + "'");
-  });
+  save_window_png(view->GetRenderWindow(), png);
 }
 
 }  // namespace fibresph::postproc

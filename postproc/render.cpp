@@ -12,7 +12,6 @@
 #include <vtkDoubleArray.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -23,10 +22,9 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
-#include <vtkWindowToImageFilter.h>
 
-#include "io/atomic_file.hpp"
 #include "io/run_folder.hpp"
+#include "postproc/window_png.hpp"
 
 namespace fibresph::postproc {
 
@@ -298,18 +296,7 @@ void render_frame(const RunDescription& run, std::size_t index, const RenderOpti
     camera->Zoom(1.15);
     renderer->ResetCameraClippingRange();
   }
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> capture;
-  capture->SetInput(window);
-  capture->ReadFrontBufferOff();
-  capture->Update();
-  io::write_atomically(png, [&](const fs::path& temporary) {
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetFileName(temporary.c_str());
-    writer->SetInputConnection(capture->GetOutputPort());
-    writer->Write();
-    if (writer->GetErrorCode() != 0) throw std::runtime_error("PNG writer failed for '" + png.string() + "'");
-  });
+  save_window_png(window, png);
 }
 
 }  // namespace fibresph::postproc
