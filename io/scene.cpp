@@ -588,6 +588,8 @@ SceneSetup<D> make_setup(const Scene& scene) {
   const auto& p = s["pressure"];
   c.pressure_solver = {p["solver"], p["tolerance"], p["max_iterations"]};
   c.incremental_pressure = p["incremental"];
+  c.pressure_gradient = pressure_gradient_from_name(p["gradient"]);
+  c.clamp_tension = p["clamp_tension"];
   c.laplacian_correction = p["laplacian_correction"];
   c.laplacian_sweeps = p["laplacian_sweeps"];
   c.laplacian_tolerance = p["laplacian_tolerance"];
@@ -597,6 +599,7 @@ SceneSetup<D> make_setup(const Scene& scene) {
   c.wall_clearance = s["boundary"]["clearance"];
   c.shifting_coefficient = s["shifting"]["coefficient"];
   c.shifting_max = s["shifting"]["max_fraction"];
+  c.shifting_velocity_correction = s["shifting"]["velocity_correction"];
 
   c.max_speed = s["guards"]["max_speed"];
   c.step_retries = s["guards"]["retries"];

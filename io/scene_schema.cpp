@@ -198,6 +198,10 @@ std::vector<KeySpec> build() {
       integer("pressure.max_iterations", 2000, 1, 1000000, "Iteration limit of a Krylov PPE solve."),
       boolean("pressure.incremental", false,
               "Incremental projection (predictor carries -grad p_n): keeps a fluid at rest exactly at rest; not yet stable in violent free-surface flow. false = the paper's plain scheme."),
+      choice("pressure.gradient", "symmetric", {"symmetric", "corrected"},
+             "Pressure gradient of the corrector (eq. 10): symmetric, sum V_b (p_a + p_b) grad W (Cummins & Rudman 1999; pair forces equal and opposite, stable in splashes and wall impact), or corrected, the kernel-corrected difference form (exact for linear fields, unstable in thin sheets). pressure.incremental always uses corrected."),
+      boolean("pressure.clamp_tension", true,
+              "With the symmetric gradient, negative pressure counts as zero in the corrector wherever the mix has a free surface (it cannot pull on itself; the tension of an impact would collapse particles). Closed regions are left alone."),
       boolean("pressure.laplacian_correction", true,
               "Deferred correction making the PPE exact for linear pressure at the free surface."),
       integer("pressure.laplacian_sweeps", 20, 0, 1000, "Most correction sweeps per step."),
@@ -227,6 +231,7 @@ std::vector<KeySpec> build() {
       boolean("shifting.enabled", true, "Fickian particle shifting (Lind et al. 2012), off in unyielded plugs. Without it ISPH particles cluster in shear flow until the run blows up (Poiseuille: 3-5 s)."),
       positive("shifting.coefficient", 2.0, "-", "A in D = A h |u| dt.", 100.0),
       positive("shifting.max_fraction", 0.2, "-", "Largest shift per step as a fraction of r0.", 1.0),
+      boolean("shifting.velocity_correction", false, "Carry the velocity along a shift (u += grad u . dr, Lind et al. 2012). Off by default: at a jet's tip it feeds the tip the faster velocity behind it step after step, until it leaves as spray (docs/validation.md)."),
   };
   for (auto& k : keys)
     if (k.path == "meshes[].file") k.required = true;

@@ -26,11 +26,31 @@ Vec<D> PressureProjection<D>::solved_gradient(int a, const ParticleSet<D>& parti
   for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
     const int b = neighbours.neighbour(p);
     const double df = b < n ? field_[b] - fa
-                            : walls.pressure_difference(b, neighbours.r(p), ua, rho, settings_.gravity, dt,
+                            : walls.pressure_difference(b, a, neighbours.r(p), ua, rho, settings_.gravity, dt,
                                                         increment_);
     sum += volume[b] * df * neighbours.grad_w(p);
   }
   return correction.matrix[a] * sum;
+}
+
+template <int D>
+Vec<D> PressureProjection<D>::symmetric_gradient(int a, const ParticleSet<D>& particles,
+                                                 const NeighbourList<D>& neighbours, const WallModel<D>& walls,
+                                                 const Eigen::VectorXd& volume, double dt,
+                                                 const VecArray<D>& u_star) const {
+  const int n = particles.fluid_count;
+  const Vec<D> ua = u_star.col(a);
+  const double rho = particles.density[a];
+  const double fa = field_[a];
+  Vec<D> sum = Vec<D>::Zero();
+  for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
+    const int b = neighbours.neighbour(p);
+    const double fb = b < n ? field_[b]
+                            : fa + walls.pressure_difference(b, a, neighbours.r(p), ua, rho, settings_.gravity, dt,
+                                                             increment_);
+    sum += volume[b] * (tension_free(a, fa) + (b < n ? tension_free(b, fb) : tension_free(a, fb))) * neighbours.grad_w(p);
+  }
+  return sum;
 }
 
 template <int D>
@@ -70,6 +90,8 @@ PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const Nei
   std::vector<char> open(n, 0);
   for (int a = 0; a < n; ++a)
     if (particles.free_surface[a]) open[root(a)] = 1;
+  open_.resize(n);
+  for (int a = 0; a < n; ++a) open_[a] = open[root(a)];
   int unknowns = 0;
   closed_group_.clear();
   for (int a = 0; a < n; ++a) {
@@ -122,7 +144,7 @@ PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const Nei
         else
           rhs += c * field_[b];  // known Dirichlet value
       } else {
-        rhs += c * walls.pressure_difference(b, neighbours.r(p), ua, rho, settings_.gravity, dt, increment);
+        rhs += c * walls.pressure_difference(b, a, neighbours.r(p), ua, rho, settings_.gravity, dt, increment);
       }
     }
     base_rhs_[row] = rhs - volume[a] * rho / dt * divergence;
@@ -204,9 +226,14 @@ void PressureProjection<D>::correct(ParticleSet<D>& particles, const NeighbourLi
                                     const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star) {
   const int n = particles.fluid_count;
   VecArray<D> gradient(D, n);
+  // The incremental scheme keeps the corrected form: it accumulates grad p step after step, and
+  // only an exact gradient leaves a fluid at rest exactly at rest.
+  const bool symmetric =
+      settings_.pressure_gradient == PressureGradient::symmetric && !settings_.incremental_pressure;
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a)
-    gradient.col(a) = solved_gradient(a, particles, neighbours, correction, walls, volume, dt, u_star);
+    gradient.col(a) = symmetric ? symmetric_gradient(a, particles, neighbours, walls, volume, dt, u_star)
+                                : solved_gradient(a, particles, neighbours, correction, walls, volume, dt, u_star);
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a)
     particles.velocity.col(a) = u_star.col(a) - dt / particles.density[a] * gradient.col(a);

@@ -11,7 +11,10 @@
 //   adds -s_a . grad p_a, s_a = sum_b c_ab r_ab (zero in a full, symmetric support). It is applied
 //   as a deferred correction with grad p_a from the previous sweep, so the matrix stays the SPD
 //   Shao & Lo matrix (factorised once per step) and the sweeps converge to the consistent solution.
-//   Corrector (eq. 10): u = u* - dt / rho grad p, with the kernel-corrected gradient.
+//   Corrector (eq. 10): u = u* - dt / rho grad p, with the symmetric gradient of Cummins & Rudman
+//   (1999) by default, or the kernel-corrected one (settings.pressure_gradient). The deferred
+//   correction above always uses the kernel-corrected gradient: it must be exact for linear fields.
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -52,6 +55,21 @@ class PressureProjection {
   Vec<D> solved_gradient(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
                          const KernelCorrection<D>& correction, const WallModel<D>& walls,
                          const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star) const;
+
+  // grad p_a = sum_b V_b (p_a + p_b) grad_a W_ab (Cummins & Rudman 1999; settings.hpp).
+  Vec<D> symmetric_gradient(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
+                            const WallModel<D>& walls, const Eigen::VectorXd& volume, double dt,
+                            const VecArray<D>& u_star) const;
+
+  // Negative pressure is held at zero in the symmetric corrector where the mix has a free surface
+  // (a group with a free-surface particle): such a flow cannot pull on itself, and the tension
+  // the projection produces at an impact (-17 MPa in the mould's corner with eta = 0.01 Pa s)
+  // would draw particles together until they collapse. A closed group's level is arbitrary, so
+  // there p is used as it is.
+  double tension_free(int a, double p) const {
+    return settings_.clamp_tension && open_[a] ? std::max(p, 0.0) : p;
+  }
+  std::vector<char> open_;
 
   const SimulationSettings<D>& settings_;
   double eps2_;

@@ -37,6 +37,15 @@ PairMean pair_mean_from_name(const std::string& name) {
   if (name == "pair_strain") return PairMean::pair_strain;
   throw std::invalid_argument("unknown pair mean '" + name + "'");
 }
+PressureGradient pressure_gradient_from_name(const std::string& name) {
+  if (name == "symmetric") return PressureGradient::symmetric;
+  if (name == "corrected") return PressureGradient::corrected;
+  throw std::invalid_argument("unknown pressure gradient '" + name + "'");
+}
+const char* to_string(PressureGradient form) {
+  return form == PressureGradient::symmetric ? "symmetric" : "corrected";
+}
+
 const char* to_string(PairMean mean) {
   switch (mean) {
     case PairMean::arithmetic: return "arithmetic";

@@ -27,6 +27,16 @@ enum class PairMean { arithmetic, harmonic, midpoint, pair_strain };
 PairMean pair_mean_from_name(const std::string& name);
 const char* to_string(PairMean mean);
 
+// The pressure gradient of the corrector (paper eq. 10).
+// symmetric: grad p_a = sum_b V_b (p_a + p_b) grad_a W_ab (Cummins & Rudman 1999, the form of the
+//   paper's ISPH): pair forces equal and opposite, so a positive pressure only ever pushes
+//   particles apart, also where the support is truncated (splashes, thin sheets, wall impact).
+// corrected: grad p_a = L_a sum_b V_b (p_b - p_a) grad_a W_ab, exact for linear fields, but not
+//   conservative: in a sheet a few particles thick it can point a particle into a wall.
+enum class PressureGradient { symmetric, corrected };
+PressureGradient pressure_gradient_from_name(const std::string& name);
+const char* to_string(PressureGradient form);
+
 struct LinearSolverSettings {
   std::string method = "cg_ichol";  // one of linear_solver_names()
   double tolerance = 1e-8;          // relative residual |Ax - b| / |b|
@@ -68,6 +78,8 @@ struct SimulationSettings {
   // the increment, so a fluid at rest is not sheared by a no-slip wall between predictor and
   // corrector. false = the paper's plain scheme (eq. 5 without pressure).
   bool incremental_pressure = false;
+  PressureGradient pressure_gradient = PressureGradient::symmetric;
+  bool clamp_tension = true;  // symmetric gradient: p < 0 counts as 0 where there is a free surface
   // Deferred correction that makes the PPE Laplacian exact for linear pressure fields where the
   // support is truncated (free surface): sweeps of the same SPD matrix, see pressure.hpp.
   bool laplacian_correction = true;
@@ -87,6 +99,10 @@ struct SimulationSettings {
   bool fibre_wall_contact = true;
   double shifting_coefficient = 2.0;  // A in D = A h |u| dt (Lind et al. 2012)
   double shifting_max = 0.2;          // cap on |dr| as a fraction of r0
+  // Carry the velocity along a shift, u += grad u . dr. Off by default: at the tip of a jet the
+  // shift points back into the sheet every step, and the correction hands the tip the faster
+  // velocity of the sheet behind it each time, until it leaves as a spray particle (docs/validation.md).
+  bool shifting_velocity_correction = false;
 
   // Fibres (sim/fibres.hpp): how their length is held, and to what relative tolerance.
   FibreConstraint fibre_constraint = FibreConstraint::projection;

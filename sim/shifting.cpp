@@ -11,7 +11,8 @@ void shift_particles(ParticleSet<D>& particles, NeighbourList<D>& neighbours,
   neighbours.refresh_geometry(particles, settings.domain, kernel);
   const double cap = settings.shifting_max * settings.r0;
   const double h = settings.h();
-  const bool with_gradient = velocity_gradient.size() == static_cast<std::size_t>(n);
+  const bool with_gradient =
+      settings.shifting_velocity_correction && velocity_gradient.size() == static_cast<std::size_t>(n);
   VecArray<D> shift = VecArray<D>::Zero(D, n);
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {

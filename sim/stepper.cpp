@@ -13,7 +13,8 @@ Stepper<D>::Stepper(const SimulationSettings<D>& settings, ParticleSet<D>& parti
     : settings_(settings),
       particles_(particles),
       kernel_(settings.kernel, settings.h()),
-      walls_(particles, settings.walls, settings.r0),
+      walls_(particles, settings.walls, settings.r0,
+             settings.pressure_gradient == PressureGradient::symmetric && !settings.incremental_pressure),
       viscous_(settings),
       pressure_(settings),
       wall_layer_(settings.r0) {
@@ -70,7 +71,8 @@ StepReport Stepper<D>::step(double max_dt) {
   prepare();
   report.free_surface_count = free_surface_count_;
   // A Newtonian scene needs no velocity gradient, unless shifting carries velocities along.
-  if (!settings_.rheology.is_newtonian() || settings_.shifting) update_rheology();
+  if (!settings_.rheology.is_newtonian() || (settings_.shifting && settings_.shifting_velocity_correction))
+    update_rheology();
 
   const int n = particles_.fluid_count;
   const double max_speed = n > 0 ? particles_.velocity.leftCols(n).colwise().norm().maxCoeff() : 0.0;

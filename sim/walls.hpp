@@ -8,7 +8,8 @@
 //  - pressure (PPE, pressure gradient): Neumann condition of the projection method,
 //      dp/dn = rho/dt (u*_a - u_w).n along the wall normal (so the corrected velocity has no normal
 //      component relative to the wall), hydrostatic rho g.t along the wall for a full pressure
-//      (an increment of the incremental scheme has no tangential part: it is carried in grad p_n).
+//      (an increment of the incremental scheme has no tangential part: it is carried in grad p_n;
+//      nor has the ghost of a free-surface particle, which carries no column of fluid).
 #include <algorithm>
 #include <vector>
 
@@ -21,8 +22,12 @@ namespace fibresph {
 template <int D>
 class WallModel {
  public:
-  WallModel(const ParticleSet<D>& particles, const std::vector<WallSettings<D>>& walls, double r0)
-      : particles_(particles), walls_(walls), min_distance_(0.5 * r0) {}
+  // surface_without_column: the ghost of a free-surface particle carries no hydrostatic part (see
+  // pressure_difference); the scheme with the symmetric gradient wants it, the incremental one,
+  // whose accumulated gradient must be exact at rest, does not.
+  WallModel(const ParticleSet<D>& particles, const std::vector<WallSettings<D>>& walls, double r0,
+            bool surface_without_column = false)
+      : particles_(particles), walls_(walls), min_distance_(0.5 * r0), surface_without_column_(surface_without_column) {}
 
   const WallSettings<D>& wall(int b) const {
     return walls_[particles_.wall_index[b - particles_.fluid_count]];
@@ -92,14 +97,18 @@ class WallModel {
   }
 
   // p_b - p_a for the ghost pressure of boundary particle b seen from fluid particle a.
-  double pressure_difference(int b, const Vec<D>& r_ab, const Vec<D>& u_star_a, double rho_a,
+  double pressure_difference(int b, int a, const Vec<D>& r_ab, const Vec<D>& u_star_a, double rho_a,
                              const Vec<D>& gravity, double dt, bool increment) const {
     const Vec<D> n = normal(b);
     const Vec<D> r_ba = -r_ab;
     const double normal_offset = n.dot(r_ba);
     const Vec<D> tangential_offset = r_ba - normal_offset * n;
     const double normal_mismatch = (u_star_a - wall(b).velocity).dot(n);
-    const double tangential = increment ? 0.0 : gravity.dot(tangential_offset);
+    // A free-surface particle (p = 0) has no column of mix above it: extrapolating a hydrostatic
+    // gradient along the wall would push a sheet running up (or down) the wall upwards by a
+    // fraction of g.
+    const double tangential =
+        increment || (surface_without_column_ && particles_.free_surface[a]) ? 0.0 : gravity.dot(tangential_offset);
     return rho_a * (tangential + normal_mismatch * normal_offset / dt);
   }
 
@@ -107,6 +116,7 @@ class WallModel {
   const ParticleSet<D>& particles_;
   const std::vector<WallSettings<D>>& walls_;
   double min_distance_;
+  bool surface_without_column_;
 };
 
 }  // namespace fibresph

@@ -64,7 +64,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadRun{"negative_viscosity", "run " + example("dam_break_2d.json") + " --set material.eta=-1", "material.eta"},
                       BadRun{"zero_r0", "run " + example("dam_break_2d.json") + " --set resolution.r0=0", "resolution.r0"},
                       BadRun{"empty_fluid_block", "run " + example("dam_break_2d.json") + " --set fluid.0.max=[0.0,0.2]", "fluid.0.max"},
-                      BadRun{"fluid_outside_domain", "run " + example("dam_break_2d.json") + " --set fluid.0.max=[0.1,0.9]",
+                      BadRun{"fluid_outside_domain", "run " + example("dam_break_2d.json") + " --set fluid.0.max=[0.1,1.5]",
                              "outside the domain"},
                       BadRun{"wrong_type", "run " + example("dam_break_2d.json") + " --set time.end=abc", "time.end"},
                       BadRun{"malformed_set", "run " + example("dam_break_2d.json") + " --set noequals", "key.path=value"},

@@ -17,10 +17,9 @@ struct Fill {
 
 Fill coarse_fill(const std::string& scene, std::vector<std::string> overrides) {
   overrides.push_back("resolution.r0=0.01");
-  // At this coarse resolution the default CFL coefficient 0.1 is not stable through the filling:
-  // the mix in the mould blows up at 0.77-0.95 s (caught by the runaway-speed guard), with or
-  // without these checkpoints; half of it, or no free-surface Laplacian correction, is stable.
-  overrides.push_back("time.alpha1=0.05");
+  // The default CFL coefficient 0.1. With the kernel-corrected pressure gradient the mix in the
+  // mould blew up at 0.77-0.95 s at this resolution unless alpha1 was halved; the symmetric
+  // gradient (sim/settings.hpp) holds it.
   const io::Scene s = io::load_scene(testing::example_path(scene), overrides);
   auto setup = io::make_setup<2>(s);
   Fill fill;

@@ -3,7 +3,9 @@
 // constant time shift of at most 0.2, T = t sqrt(2 g / a).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "postproc/surge_front.hpp"
 #include "support/scene_runner.hpp"
@@ -38,6 +40,36 @@ TEST(DamBreak, FrontFollowsMartinAndMoyce) {
   RecordProperty("front_error", testing::scientific(best_error));
   RecordProperty("time_shift", testing::scientific(best_shift));
   EXPECT_LE(best_error, 0.10) << "best shift " << best_shift;
+}
+
+// Past the impact on the far wall (T = 3.8), the run-up and its fall back to t = 1 s (T = 14):
+// the violent part of the flow, where the kernel-corrected pressure gradient blew up at 0.21-0.34 s
+// (docs/validation.md). Nothing may trip a guard, and the mechanical energy (kinetic plus
+// potential above the floor) may only fall: an unstable scheme feeds energy in. It must also
+// have fallen clearly by 1 s: the impact and the breaking run-up dissipate.
+TEST(DamBreak, RunsThroughTheImpactAndRunUpToOneSecondLosingEnergy) {
+  auto sim = testing::make_simulation<2>("dam_break_2d.json", {"time.end=1", "output.interval=0.05"});
+  const double g = 9.81;
+  auto energy = [&] {
+    const auto& q = sim->particles();
+    double e = 0.0;
+    for (int a = 0; a < q.fluid_count; ++a)
+      e += q.mass[a] * (0.5 * q.velocity.col(a).squaredNorm() + g * q.position(1, a));
+    return e;
+  };
+  const double start = energy();
+  double highest = start;
+  for (double t = 0.01; t <= 1.0 + 1e-9; t += 0.01) {
+    ASSERT_NO_THROW(sim->advance(t)) << "at t = " << t;
+    highest = std::max(highest, energy());
+  }
+  EXPECT_NEAR(sim->time(), 1.0, 1e-9);
+  const double end = energy();
+  RecordProperty("energy_peak_over_start", testing::scientific(highest / start));
+  RecordProperty("energy_end_over_start", testing::scientific(end / start));
+  std::printf("dam break to 1 s: peak energy %.4f, final %.4f of the initial\n", highest / start, end / start);
+  EXPECT_LE(highest, 1.005 * start);
+  EXPECT_LT(end, 0.8 * start);
 }
 
 }  // namespace

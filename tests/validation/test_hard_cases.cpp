@@ -86,7 +86,9 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(HardCase{"stiff_regularisation_m_1e7", {"material.m=1e7"}},
                       HardCase{"soft_regularisation_m_1e2", {"material.m=100"}},
                       HardCase{"yield_stress_holds_everything", {"material.tau0=5000"}, 0.5},
-                      HardCase{"paste_eta_1000", {"material.eta=1000"}},
+                      HardCase{"paste_eta_1000", {"material.eta=1000"}, 2.0},
+                      HardCase{"nearly_inviscid_eta_0_01", {"material.eta=0.01"}},
+                      HardCase{"drop_300_mm", {"hoppers.0.outlet_centre=[0.1,0.5]", "domain.max=[0.35,0.85]"}},
                       HardCase{"outlet_3_r0_wide", {"hoppers.0.outlet_width=0.03", "hoppers.0.height=0.35", "domain.max=[0.35,0.7]"}},
                       HardCase{"fibres_at_10_percent", {"resolution.r0=0.005", "fibres.volume_fraction=0.1"}, 0.5}),
     [](const auto& info) { return info.param.name; });
