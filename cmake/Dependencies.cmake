@@ -15,6 +15,11 @@ set_target_properties(SuiteSparse::SuiteSparse PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES "${SUITESPARSE_INCLUDE_DIR}"
   INTERFACE_LINK_LIBRARIES "${_suitesparse_libs}")
 
+# hypre's algebraic multigrid for the PPE where it must scale (sim/linear_solver_hypre.cpp); Debian's
+# libhypre-dev has no CMake config. It is built on MPI (found below, with VTK's need for it).
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
+find_library(HYPRE_LIBRARY NAMES HYPRE REQUIRED)
+
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 # CRC-32 of checkpoints (io/checkpoint).
 find_package(ZLIB REQUIRED)
@@ -26,6 +31,11 @@ find_package(CGAL REQUIRED)
 # VTK's ChartsCore links VTK::mpi, whose interface names MPI::MPI_C (Debian's libvtk9-dev pulls in
 # libopenmpi-dev): find it first, with C enabled, or generation fails.
 find_package(MPI REQUIRED COMPONENTS C)
+add_library(Hypre::Hypre INTERFACE IMPORTED)
+set_target_properties(Hypre::Hypre PROPERTIES
+  INTERFACE_INCLUDE_DIRECTORIES "${HYPRE_INCLUDE_DIR}"
+  INTERFACE_LINK_LIBRARIES "${HYPRE_LIBRARY};MPI::MPI_C"
+  INTERFACE_COMPILE_DEFINITIONS "OMPI_SKIP_MPICXX")
 # Rendering (postproc/render, plots): vtk_module_autoinit on the rendering target is mandatory,
 # without it rendering segfaults (../shared/TOOLCHAIN.md).
 find_package(VTK 9.1 REQUIRED COMPONENTS

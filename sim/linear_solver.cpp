@@ -11,6 +11,7 @@ const std::vector<std::pair<std::string, LinearSolverFactory>>& registry() {
       {"cholmod", make_cholmod_solver},
       {"cg_ichol", make_cg_ichol_solver},
       {"cg_jacobi", make_cg_jacobi_solver},
+      {"amg_pcg", make_amg_pcg_solver},
   };
   return solvers;
 }

@@ -40,6 +40,7 @@ std::unique_ptr<LinearSolver> make_linear_solver(const LinearSolverSettings& set
 std::unique_ptr<LinearSolver> make_cholmod_solver(const LinearSolverSettings& settings);
 std::unique_ptr<LinearSolver> make_cg_ichol_solver(const LinearSolverSettings& settings);
 std::unique_ptr<LinearSolver> make_cg_jacobi_solver(const LinearSolverSettings& settings);
+std::unique_ptr<LinearSolver> make_amg_pcg_solver(const LinearSolverSettings& settings);  // hypre BoomerAMG
 
 double relative_residual(const SparseMatrix& a, const Eigen::VectorXd& b, const Eigen::VectorXd& x);
 
