@@ -57,6 +57,16 @@ Row run(const std::string& solver, double r0) {
   return row;
 }
 
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> items;
+  for (std::size_t start = 0, comma; start <= list.size(); start = comma + 1) {
+    comma = list.find(',', start);
+    if (comma == std::string::npos) comma = list.size();
+    items.push_back(list.substr(start, comma - start));
+  }
+  return items;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -66,23 +76,10 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--smallest") levels = {0.0948, 0.0474};
-    if (a == "--solvers" && i + 1 < argc) {
-      solvers.clear();
-      std::string list = argv[++i];
-      for (std::size_t start = 0, comma; start <= list.size(); start = comma + 1) {
-        comma = list.find(',', start);
-        if (comma == std::string::npos) comma = list.size();
-        solvers.push_back(list.substr(start, comma - start));
-      }
-    }
+    if (a == "--solvers" && i + 1 < argc) solvers = split(argv[++i]);
     if (a == "--levels" && i + 1 < argc) {
       levels.clear();
-      std::string list = argv[++i];
-      for (std::size_t start = 0, comma; start <= list.size(); start = comma + 1) {
-        comma = list.find(',', start);
-        if (comma == std::string::npos) comma = list.size();
-        levels.push_back(std::stod(list.substr(start, comma - start)));
-      }
+      for (const auto& item : split(argv[++i])) levels.push_back(std::stod(item));
     }
     if (a == "--csv" && i + 1 < argc) csv = argv[++i];
   }

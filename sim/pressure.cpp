@@ -13,11 +13,10 @@ PressureProjection<D>::PressureProjection(const SimulationSettings<D>& settings)
       solver_(make_linear_solver(settings.pressure_solver)) {}
 
 template <int D>
-Vec<D> PressureProjection<D>::solved_gradient(int a, const ParticleSet<D>& particles,
-                                              const NeighbourList<D>& neighbours,
-                                              const KernelCorrection<D>& correction,
-                                              const WallModel<D>& walls, const Eigen::VectorXd& volume,
-                                              double dt, const VecArray<D>& u_star) const {
+template <class PairTerm>
+Vec<D> PressureProjection<D>::gradient_sum(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
+                                           const WallModel<D>& walls, const Eigen::VectorXd& volume, double dt,
+                                           const VecArray<D>& u_star, PairTerm term) const {
   const int n = particles.fluid_count;
   const Vec<D> ua = u_star.col(a);
   const double rho = particles.density[a];
@@ -25,12 +24,23 @@ Vec<D> PressureProjection<D>::solved_gradient(int a, const ParticleSet<D>& parti
   Vec<D> sum = Vec<D>::Zero();
   for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
     const int b = neighbours.neighbour(p);
-    const double df = b < n ? field_[b] - fa
-                            : walls.pressure_difference(b, a, neighbours.r(p), ua, rho, settings_.gravity, dt,
-                                                        increment_);
-    sum += volume[b] * df * neighbours.grad_w(p);
+    // A boundary particle's ghost value is built from a alone (WallModel), so a owns it.
+    const double fb = b < n ? field_[b]
+                            : fa + walls.pressure_difference(b, a, neighbours.r(p), ua, rho, settings_.gravity, dt,
+                                                             increment_);
+    sum += volume[b] * term(b < n ? b : a, fa, fb) * neighbours.grad_w(p);
   }
-  return correction.matrix[a] * sum;
+  return sum;
+}
+
+template <int D>
+Vec<D> PressureProjection<D>::solved_gradient(int a, const ParticleSet<D>& particles,
+                                              const NeighbourList<D>& neighbours,
+                                              const KernelCorrection<D>& correction,
+                                              const WallModel<D>& walls, const Eigen::VectorXd& volume,
+                                              double dt, const VecArray<D>& u_star) const {
+  return correction.matrix[a] * gradient_sum(a, particles, neighbours, walls, volume, dt, u_star,
+                                             [](int, double fa, double fb) { return fb - fa; });
 }
 
 template <int D>
@@ -38,19 +48,9 @@ Vec<D> PressureProjection<D>::symmetric_gradient(int a, const ParticleSet<D>& pa
                                                  const NeighbourList<D>& neighbours, const WallModel<D>& walls,
                                                  const Eigen::VectorXd& volume, double dt,
                                                  const VecArray<D>& u_star) const {
-  const int n = particles.fluid_count;
-  const Vec<D> ua = u_star.col(a);
-  const double rho = particles.density[a];
-  const double fa = field_[a];
-  Vec<D> sum = Vec<D>::Zero();
-  for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
-    const int b = neighbours.neighbour(p);
-    const double fb = b < n ? field_[b]
-                            : fa + walls.pressure_difference(b, a, neighbours.r(p), ua, rho, settings_.gravity, dt,
-                                                             increment_);
-    sum += volume[b] * (tension_free(a, fa) + (b < n ? tension_free(b, fb) : tension_free(a, fb))) * neighbours.grad_w(p);
-  }
-  return sum;
+  return gradient_sum(a, particles, neighbours, walls, volume, dt, u_star, [&](int owner, double fa, double fb) {
+    return tension_free(a, fa) + tension_free(owner, fb);
+  });
 }
 
 template <int D>

@@ -56,6 +56,11 @@ class PressureProjection {
                          const KernelCorrection<D>& correction, const WallModel<D>& walls,
                          const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star) const;
 
+  // sum_b V_b term(owner of b's value, f_a, f_b) grad_a W_ab over a's neighbours, wall ghosts included.
+  template <class PairTerm>
+  Vec<D> gradient_sum(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
+                      const WallModel<D>& walls, const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star,
+                      PairTerm term) const;
   // grad p_a = sum_b V_b (p_a + p_b) grad_a W_ab (Cummins & Rudman 1999; settings.hpp).
   Vec<D> symmetric_gradient(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
                             const WallModel<D>& walls, const Eigen::VectorXd& volume, double dt,
