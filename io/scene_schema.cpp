@@ -167,7 +167,7 @@ std::vector<KeySpec> build() {
       positive("time.end", json(), "s", "Simulated time at which the run ends."),
       positive("time.alpha1", 0.1, "-", "CFL coefficient of paper eq. 12: dt <= alpha1 r0 / V_max.", 1.0),
       positive("time.alpha2", 0.1, "-", "Viscous coefficient of paper eq. 12: dt <= alpha2 r0^2 rho / mu (explicit viscosity).", 1.0),
-      positive("time.force_coefficient", 0.25, "-", "Body-force limit dt <= c sqrt(h / |g|).", 1.0),
+      positive("time.force_coefficient", 0.1, "-", "Body-force limit dt <= c sqrt(h / |g|); bounds dt while the mix is nearly at rest (0.25 let a settled casting blow up).", 1.0),
       number("time.rest_speed", 0.0, "m/s", "End of filling: the run stops before time.end once the mix's rms speed sqrt(2 E_k / M) has stayed below this for time.rest_duration (counted once every gate is open); 0 = run to time.end.", 0.0),
       positive("time.rest_duration", 0.2, "s", "How long the mix must stay below time.rest_speed."),
       number("time.dt", 0.0, "s", "Fixed time step; 0 = adaptive (eq. 12).", 0.0),
@@ -183,8 +183,9 @@ std::vector<KeySpec> build() {
       vector("postprocess.sections[].point", json(), "m", "A point of the section."),
       vector("postprocess.sections[].normal", json(), "-", "Normal of the section (need not be unit length)."),
 
-      choice("viscosity.scheme", "implicit", {"implicit", "explicit"},
-             "implicit: sparse solve, dt limited by CFL only; explicit: the paper's scheme, dt also <= alpha2 r0^2 rho / mu."),
+      choice("viscosity.scheme", "auto", {"auto", "implicit", "explicit"},
+             "implicit: sparse solve, dt limited by CFL only; explicit: the paper's scheme, dt also <= alpha2 r0^2 rho / mu; "
+             "auto: explicit in each step whose dt that limit does not bound (water), implicit otherwise (a Bingham mix)."),
       choice("viscosity.solver", "cg_ichol", solvers, "Linear solver of the implicit viscous system."),
       positive("viscosity.tolerance", 1e-8, "-", "Relative residual of the viscous solve.", 1e-2),
       integer("viscosity.max_iterations", 1000, 1, 1000000, "Iteration limit of a Krylov viscous solve."),

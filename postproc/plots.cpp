@@ -33,6 +33,7 @@ void write_plot(const std::filesystem::path& png, const PlotSpec& plot) {
   chart->GetTitleProperties()->SetFontSize(18);
   chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(plot.x_title);
   chart->GetAxis(vtkAxis::LEFT)->SetTitle(plot.y_title);
+  if (plot.log_x) chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
   if (plot.log_y) chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
   chart->SetShowLegend(plot.curves.size() > 1);
   // Colour-blind-safe line colours (Okabe & Ito).
@@ -44,7 +45,9 @@ void write_plot(const std::filesystem::path& png, const PlotSpec& plot) {
     x->SetName(plot.x_title.c_str());
     y->SetName(curve.name.c_str());
     for (std::size_t i = 0; i < curve.x.size() && i < curve.y.size(); ++i) {
-      if (std::isnan(curve.x[i]) || std::isnan(curve.y[i]) || (plot.log_y && !(curve.y[i] > 0.0))) continue;
+      if (std::isnan(curve.x[i]) || std::isnan(curve.y[i]) || (plot.log_y && !(curve.y[i] > 0.0)) ||
+          (plot.log_x && !(curve.x[i] > 0.0)))
+        continue;
       x->InsertNextValue(curve.x[i]);
       y->InsertNextValue(curve.y[i]);
     }

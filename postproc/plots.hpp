@@ -16,7 +16,7 @@ struct Curve {
 struct PlotSpec {
   std::string title, x_title, y_title;
   std::vector<Curve> curves;
-  bool log_y = false;
+  bool log_x = false, log_y = false;
   int width = 900, height = 540;
 };
 

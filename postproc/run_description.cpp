@@ -56,7 +56,8 @@ RunDescription open_run(const fs::path& dir) {
   const fs::path scene = dir / "scene.json";
   if (!fs::is_regular_file(scene))
     throw io::RunFolderError("'" + dir.string() + "' is not a run folder: it has no scene.json (written by fibresph run)");
-  return describe_run(io::load_run_scene(scene.string()), dir);
+  // Absolute, so that the paths built from it (images, plots) name the same files from any folder.
+  return describe_run(io::load_run_scene(scene.string()), fs::absolute(dir));
 }
 
 GridSpec RunDescription::orientation_grid() const {

@@ -17,6 +17,7 @@ struct CellGrid {
   std::array<bool, D> periodic{};
   std::vector<int> cell_start;  // size cells + 1
   std::vector<int> sorted;      // particle indices ordered by cell
+  VecArray<D> sorted_position;  // their positions in the same order: a cell's candidates sit together in memory
 
   long cell_count() const {
     long n = 1;
@@ -83,10 +84,12 @@ CellGrid<D> make_grid(const ParticleSet<D>& particles, const Domain<D>& domain, 
   grid.sorted.resize(n);
   std::vector<int> fill(grid.cell_start.begin(), grid.cell_start.end() - 1);
   for (int i = 0; i < n; ++i) grid.sorted[fill[cell_of[i]]++] = i;
+  grid.sorted_position.resize(D, n);
+  for (int s = 0; s < n; ++s) grid.sorted_position.col(s) = particles.position.col(grid.sorted[s]);
   return grid;
 }
 
-// Calls visit(b) for every particle in the 3^D cells around x (each cell once, also when a periodic
+// Calls visit(b, x_b) for every particle in the 3^D cells around x (each cell once, also when a periodic
 // axis has fewer than three cells).
 template <int D, class Visit>
 void for_each_candidate(const CellGrid<D>& grid, const Vec<D>& x, Visit&& visit) {
@@ -113,7 +116,7 @@ void for_each_candidate(const CellGrid<D>& grid, const Vec<D>& x, Visit&& visit)
     std::array<int, D> c{};
     for (int k = 0; k < D; ++k) c[k] = axis_cells[k][pick[k]];
     const long id = grid.linear(c);
-    for (int s = grid.cell_start[id]; s < grid.cell_start[id + 1]; ++s) visit(grid.sorted[s]);
+    for (int s = grid.cell_start[id]; s < grid.cell_start[id + 1]; ++s) visit(grid.sorted[s], grid.sorted_position.col(s));
     int k = 0;
     while (k < D && ++pick[k] == axis_count[k]) pick[k++] = 0;
     if (k == D) break;
@@ -135,8 +138,8 @@ void NeighbourList<D>::build(const ParticleSet<D>& particles, const Domain<D>& d
   for (int a = 0; a < rows; ++a) {
     const Vec<D> xa = particles.position.col(a);
     int c = 0;
-    for_each_candidate(grid, xa, [&](int b) {
-      if (b != a && domain.displacement(xa, particles.position.col(b)).squaredNorm() < support2) ++c;
+    for_each_candidate(grid, xa, [&](int b, const auto& xb) {
+      if (b != a && domain.displacement(xa, xb).squaredNorm() < support2) ++c;
     });
     count[a] = c;
   }
@@ -153,9 +156,9 @@ void NeighbourList<D>::build(const ParticleSet<D>& particles, const Domain<D>& d
   for (int a = 0; a < rows; ++a) {
     const Vec<D> xa = particles.position.col(a);
     int p = offset_[a];
-    for_each_candidate(grid, xa, [&](int b) {
+    for_each_candidate(grid, xa, [&](int b, const auto& xb) {
       if (b == a) return;
-      const Vec<D> d = domain.displacement(xa, particles.position.col(b));
+      const Vec<D> d = domain.displacement(xa, xb);
       const double r2 = d.squaredNorm();
       if (r2 >= support2) return;
       const double r = std::sqrt(r2);

@@ -24,10 +24,16 @@ const char* to_string(WallCondition condition) {
 ViscosityScheme viscosity_scheme_from_name(const std::string& name) {
   if (name == "implicit") return ViscosityScheme::implicit;
   if (name == "explicit") return ViscosityScheme::explicit_;
+  if (name == "auto") return ViscosityScheme::automatic;
   throw std::invalid_argument("unknown viscosity scheme '" + name + "'");
 }
 const char* to_string(ViscosityScheme scheme) {
-  return scheme == ViscosityScheme::implicit ? "implicit" : "explicit";
+  switch (scheme) {
+    case ViscosityScheme::implicit: return "implicit";
+    case ViscosityScheme::explicit_: return "explicit";
+    case ViscosityScheme::automatic: return "auto";
+  }
+  return "unknown";
 }
 
 PairMean pair_mean_from_name(const std::string& name) {

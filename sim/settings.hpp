@@ -17,7 +17,9 @@ enum class WallCondition { no_slip, free_slip, navier_slip, friction };
 WallCondition wall_condition_from_name(const std::string& name);  // throws std::invalid_argument
 const char* to_string(WallCondition condition);
 
-enum class ViscosityScheme { implicit, explicit_ };
+// automatic: explicit in a step where eq. 12's viscous limit does not bound dt (water), implicit
+// where it would (a stiff Bingham mix), so no step pays for a solve it does not need.
+enum class ViscosityScheme { implicit, explicit_, automatic };
 ViscosityScheme viscosity_scheme_from_name(const std::string& name);
 const char* to_string(ViscosityScheme scheme);
 
@@ -67,7 +69,7 @@ struct SimulationSettings {
   double density = 1000.0;  // [kg/m^3]
   Rheology rheology;
 
-  ViscosityScheme viscosity_scheme = ViscosityScheme::implicit;
+  ViscosityScheme viscosity_scheme = ViscosityScheme::automatic;
   LinearSolverSettings viscosity_solver{"cg_ichol", 1e-8, 1000};
   int picard_iterations = 5;  // 1 = viscosity lagged from the previous step
   double picard_tolerance = 1e-3;
@@ -116,7 +118,9 @@ struct SimulationSettings {
   double rest_duration = 0.2;
   double alpha1 = 0.1;        // CFL coefficient, paper eq. 12
   double alpha2 = 0.1;        // viscous coefficient, paper eq. 12 (explicit viscosity only)
-  double force_coefficient = 0.25;  // dt <= c sqrt(h / |g|), needed while V_max = 0
+  // dt <= c sqrt(h / |g|): bounds the first steps from rest, and the steps of a mix at rest, where
+  // c = 0.25 (Monaghan's usual value) let a settled casting oscillate and blow up (docs/paper-scenes.md).
+  double force_coefficient = 0.1;
   double fixed_dt = 0.0;      // > 0: constant time step
   double max_dt = 0.0;        // > 0: upper bound on the adaptive step
 

@@ -80,6 +80,7 @@ StepReport Stepper<D>::step(double max_dt) {
   report.limits = time_step(settings_, max_speed, max_mu);
   const double dt = std::min(report.limits.dt, max_dt);
   report.dt = dt;
+  viscous_.use_explicit(report.limits.explicit_viscosity);
 
   const bool fibres = !particles_.fibres.empty();
   if (fibres && settings_.fibre_constraint == FibreConstraint::penalty) {

@@ -6,10 +6,10 @@ namespace fibresph {
 
 template <int D>
 ViscousPredictor<D>::ViscousPredictor(const SimulationSettings<D>& settings)
-    : settings_(settings), eps2_(0.01 * settings.h() * settings.h()),
+    : settings_(settings), explicit_(settings.viscosity_scheme == ViscosityScheme::explicit_),
+      eps2_(0.01 * settings.h() * settings.h()),
       normalisation_(laplacian_normalisation(Kernel<D>(settings.kernel, settings.h()), settings.r0, eps2_)) {
-  if (settings.viscosity_scheme == ViscosityScheme::implicit)
-    solver_ = make_linear_solver(settings.viscosity_solver);
+  if (settings.viscosity_scheme != ViscosityScheme::explicit_) solver_ = make_linear_solver(settings.viscosity_solver);
 }
 
 template <int D>
@@ -125,7 +125,7 @@ ViscousReport ViscousPredictor<D>::predict(ParticleSet<D>& particles, const Neig
   ViscousReport report;
   const int n = particles.fluid_count;
   u_star = particles.velocity;
-  if (settings_.viscosity_scheme == ViscosityScheme::explicit_) {
+  if (explicit_) {
     strain_velocity_ = &particles.velocity;
     strain_gradient_ = &gradient;
     explicit_step(particles, neighbours, walls, dt, u_star);
@@ -169,7 +169,7 @@ ViscousReport ViscousPredictor<D>::predict_again(const ParticleSet<D>& particles
                                                  const WallModel<D>& walls, double dt, VecArray<D>& u_star) {
   ViscousReport report;
   u_star = particles.velocity;
-  if (settings_.viscosity_scheme == ViscosityScheme::explicit_) {
+  if (explicit_) {
     strain_velocity_ = &particles.velocity;
     explicit_step(particles, neighbours, walls, dt, u_star);
     report.picard_sweeps = 1;

@@ -6,7 +6,8 @@
 // mu_ab the pair mean of the effective viscosities, or mu of the pair's own strain (pair_strain).
 //  - explicit: the paper's scheme, stable for dt <= alpha2 r0^2 rho / mu (eq. 12);
 //  - implicit: (m_a I + dt m_a K) u* = m_a (u_n + dt g), one sparse SPD solve for all components,
-//    the viscosity lagged from u_n and optionally Picard-iterated on u*, so dt is limited by CFL only.
+//    the viscosity lagged from u_n and optionally Picard-iterated on u*, so dt is limited by CFL only;
+//  - auto: explicit in the steps whose dt eq. 12 does not limit, implicit in the others.
 #include <memory>
 #include <vector>
 
@@ -43,6 +44,12 @@ class ViscousPredictor {
   ViscousReport predict_again(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
                               const WallModel<D>& walls, double dt, VecArray<D>& u_star);
 
+  // Whether the steps from now on take the viscous term explicitly (viscosity.scheme = auto
+  // decides it per step from eq. 12; time_step.hpp).
+  void use_explicit(bool explicit_step) {
+    explicit_ = explicit_step && settings_.viscosity_scheme != ViscosityScheme::implicit;
+  }
+
  private:
   // g, and -grad p_n / rho in the incremental pressure scheme.
   Vec<D> body_acceleration(const ParticleSet<D>& particles, int a) const {
@@ -59,6 +66,7 @@ class ViscousPredictor {
                              const WallModel<D>& walls, double dt, VecArray<D>& u_star);
 
   const SimulationSettings<D>& settings_;
+  bool explicit_;
   // Velocity and gradient read by the pair-strain mean during one assembly.
   const VecArray<D>* strain_velocity_ = nullptr;
   const std::vector<Mat<D>>* strain_gradient_ = nullptr;

@@ -32,6 +32,11 @@ fibresph_test(test_postproc SOURCES postproc/test_orientation_field.cpp postproc
               LIBS fibresph_render ${VTK_LIBRARIES})
 add_dependencies(test_postproc fibresph)
 
+# The benchmark suite at its smallest size: it runs and writes its CSV, plots and Markdown.
+add_test(NAME Bench.SmallestSuiteWritesItsTablesAndPlots
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_smallest.sh $<TARGET_FILE:fibresph-bench>)
+set_tests_properties(Bench.SmallestSuiteWritesItsTablesAndPlots PROPERTIES LABELS unit ENVIRONMENT "OMP_NUM_THREADS=1")
+
 # ParaView (pvbatch with its Python modules; ../shared/TOOLCHAIN.md) opens a run with
 # postproc/paraview/open_run.py. Registered only where both are installed: Debian's paraview
 # (+700 MB) is not part of scripts/setup.sh, so CI does not run it.

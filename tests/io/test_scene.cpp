@@ -23,7 +23,7 @@ TEST(Scene, FillsDefaults) {
   EXPECT_EQ(s.dimension, 2);
   EXPECT_EQ(s.name, "minimal");
   EXPECT_EQ(s.resolved["kernel"]["type"], "wendland_c2");
-  EXPECT_EQ(s.resolved["viscosity"]["scheme"], "implicit");
+  EXPECT_EQ(s.resolved["viscosity"]["scheme"], "auto");
   EXPECT_DOUBLE_EQ(s.resolved["gravity"][1].get<double>(), -9.81);
   EXPECT_DOUBLE_EQ(s.resolved["output"]["interval"].get<double>(), 0.1 / 50);
   EXPECT_EQ(s.resolved["walls"][0]["name"], "wall0");

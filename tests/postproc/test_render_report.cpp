@@ -191,7 +191,11 @@ std::string read_text(const fs::path& path) {
 }
 
 TEST_F(RunFolder, ReportReferencesExistingFilesAndQuotesTheCsvNumbers) {
-  ASSERT_EQ(shell(binary() + " report " + dir().string() + " --quiet"), 0);
+  // Given as a relative path, from the folder above: the report once looked for its images under
+  // the folder's name twice.
+  ASSERT_EQ(shell("cd '" + dir().parent_path().string() + "' && " + binary() + " report " + dir().filename().string() +
+                  " --quiet"),
+            0);
   const std::string html = read_text(dir() / "report.html");
   ASSERT_FALSE(html.empty());
   // Attribute values scanned by hand: std::regex recurses per character and overflows the stack

@@ -1,0 +1,523 @@
+#include "bench_cases.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <cmath>
+#include <fstream>
+#include <memory>
+
+#include "postproc/casting_metrics.hpp"
+#include "postproc/poiseuille_reference.hpp"
+#include "postproc/surge_front.hpp"
+#include "support/poiseuille_channel.hpp"
+#include "support/scene_runner.hpp"
+
+namespace fibresph::bench {
+
+namespace {
+
+using clock = std::chrono::steady_clock;
+
+struct Variant {
+  std::string name;
+  std::vector<std::string> overrides;
+  bool extrapolate = false;  // explicit viscosity: a short run, extrapolated to the whole one
+};
+
+std::vector<Variant> selected(const std::vector<Variant>& all, const Options& options) {
+  if (options.variants.empty()) return all;
+  std::vector<Variant> chosen;
+  for (const auto& v : all)
+    if (std::find(options.variants.begin(), options.variants.end(), v.name) != options.variants.end())
+      chosen.push_back(v);
+  return chosen;
+}
+
+std::vector<std::string> joined(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+std::string r0_text(double r0) {
+  char text[32];
+  std::snprintf(text, sizeof text, "r0 = %.4g mm", 1e3 * r0);
+  return text;
+}
+
+std::string level_name(int level) { return std::to_string(level); }
+std::string level_name(double r0) { return r0_text(r0); }
+
+// The resident-set high-water mark: Linux resets it when 5 is written to clear_refs, so that each
+// run measures its own peak.
+void reset_peak_memory() { std::ofstream("/proc/self/clear_refs") << "5"; }
+
+double peak_memory_mb() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return std::nan("");
+}
+
+// Counts what a run costs: steps, solver iterations, wall time and peak memory, at a thread count.
+class Meter {
+ public:
+  explicit Meter(int threads) : threads_(threads) {
+    omp_set_num_threads(threads);
+    reset_peak_memory();
+    start_ = clock::now();
+  }
+
+  template <int D>
+  void step(Simulation<D>& sim, double max_dt) {
+    sim.step(max_dt);
+    ++steps_;
+    ppe_ += sim.last_record().ppe_iterations;
+    viscous_ += sim.last_record().viscous_iterations;
+  }
+  template <int D>
+  void advance(Simulation<D>& sim, double until) {
+    while (sim.time() < until - 1e-12 && sim.came_to_rest_at() < 0.0) step(sim, until - sim.time());
+  }
+
+  // Fills the cost columns for `simulated` seconds of `particles` particles.
+  void finish(Measurement& m, int particles, double simulated) const {
+    m.wall_seconds = std::chrono::duration<double>(clock::now() - start_).count();
+    m.particles = particles;
+    m.steps = steps_;
+    m.simulated = simulated;
+    m.mean_dt = steps_ > 0 ? simulated / steps_ : 0.0;
+    m.particle_steps_per_second = m.wall_seconds > 0 ? particles * static_cast<double>(steps_) / m.wall_seconds : 0.0;
+    m.ppe_iterations_per_step = steps_ > 0 ? static_cast<double>(ppe_) / steps_ : 0.0;
+    m.viscous_iterations_per_step = steps_ > 0 ? static_cast<double>(viscous_) / steps_ : 0.0;
+    m.peak_memory_mb = peak_memory_mb();
+    m.threads = threads_;
+  }
+
+  // The explicit scheme's run, measured over its first steps and extrapolated to `simulated`
+  // seconds: steps from the mean dt reached, wall time from the cost per step.
+  void finish_extrapolated(Measurement& m, int particles, double measured_time, double simulated) const {
+    finish(m, particles, measured_time);
+    const double cost_per_step = m.wall_seconds / std::max<long>(steps_, 1);
+    m.steps = static_cast<long>(std::ceil(simulated / m.mean_dt));
+    m.simulated = simulated;
+    m.wall_seconds = cost_per_step * m.steps;
+    m.extrapolated = true;
+    char note[96];
+    std::snprintf(note, sizeof note, "%ld steps measured, dt %.3g s", steps_, m.mean_dt);
+    m.note = note;
+  }
+
+ private:
+  int threads_;
+  clock::time_point start_;
+  long steps_ = 0, ppe_ = 0, viscous_ = 0;
+};
+
+template <class Level, class RunOne>
+std::vector<Measurement> sweep(const std::string& case_name, const Options& options, const std::vector<Variant>& variants,
+                               const std::vector<Level>& levels, RunOne run_one) {
+  std::vector<Measurement> rows;
+  for (const auto& variant : selected(variants, options))
+    for (const Level& level : levels)
+      for (int threads : options.threads) {
+        Measurement m;
+        try {
+          m = run_one(variant, level, threads);
+        } catch (const std::exception& e) {
+          // A run that goes unstable is a result of the sweep, not the end of it.
+          m = Measurement{};
+          m.case_name = case_name;
+          m.threads = threads;
+          m.level = level_name(level);
+          m.note = std::string("failed: ") + e.what();
+        }
+        m.variant = variant.name;
+        if (options.report) options.report(m);
+        rows.push_back(m);
+      }
+  return rows;
+}
+
+// The r0 levels of a case swept in r0, and of its reference: the command line's, or the case's own.
+std::vector<double> r0_levels(const Options& options, std::vector<double> full, std::vector<double> smallest) {
+  if (!options.levels.empty()) return options.levels;
+  return options.smallest ? smallest : full;
+}
+double reference_level(const Options& options, const std::vector<double>& levels) {
+  return options.reference_r0 > 0.0 ? options.reference_r0 : *std::min_element(levels.begin(), levels.end()) / 2;
+}
+
+long explicit_steps(const Options& options, long fallback) {
+  return options.explicit_steps > 0 ? options.explicit_steps : options.smallest ? fallback / 10 : fallback;
+}
+
+// --- Bingham plane Poiseuille --------------------------------------------------------------------
+
+double l2_error(const ParticleSet<2>& q, const postproc::BinghamPoiseuille& ref) {
+  double num = 0, den = 0;
+  for (int a = 0; a < q.fluid_count; ++a) {
+    const double u = ref.velocity(q.position(1, a));
+    num += std::pow(q.velocity(0, a) - u, 2);
+    den += u * u;
+  }
+  return std::sqrt(num / den);
+}
+
+std::vector<Measurement> poiseuille(const Options& options) {
+  const std::vector<int> levels = options.smallest ? std::vector<int>{20} : std::vector<int>{20, 40, 80};
+  const std::vector<Variant> variants = {
+      {"implicit", {"viscosity.scheme=implicit"}},
+      {"implicit_amg", {"viscosity.scheme=implicit", "pressure.solver=amg_pcg", "viscosity.solver=amg_pcg"}},
+      {"implicit_cholmod", {"viscosity.scheme=implicit", "pressure.solver=cholmod", "viscosity.solver=cholmod"}},
+      {"explicit", {"viscosity.scheme=explicit"}, true}};
+  const double end = 1.0;
+  return sweep("poiseuille", options, variants, levels, [&](const Variant& variant, int across, int threads) {
+    const testing::PoiseuilleChannel channel{across, 0.25, testing::PoiseuilleChannel::tau0};
+    const postproc::BinghamPoiseuille ref(channel.body_force(), channel.H, channel.eta, channel.tau0, channel.m);
+    Measurement m;
+    m.case_name = "poiseuille";
+    m.level = std::to_string(across) + " across";
+    m.error_name = "L2 velocity";
+    if (!variant.extrapolate) {
+      auto sim = testing::make_simulation<2>("poiseuille_bingham_2d.json", joined(channel.overrides(), variant.overrides));
+      Meter meter(threads);
+      meter.advance(*sim, end);
+      meter.finish(m, sim->particles().fluid_count, sim->time());
+      m.error = l2_error(sim->particles(), ref);
+      return m;
+    }
+    // Explicit viscosity needs dt <= alpha2 r0^2 rho / (eta + m tau0) (eq. 12), about 1e-8 s here:
+    // it starts from the implicit steady state (not timed) and its cost is extrapolated to t = 1 s.
+    omp_set_num_threads(threads);
+    auto steady = testing::make_simulation<2>("poiseuille_bingham_2d.json", channel.overrides());
+    steady->advance(end);
+    auto sim = testing::make_simulation<2>("poiseuille_bingham_2d.json", joined(channel.overrides(), variant.overrides));
+    sim->particles().position = steady->particles().position;
+    sim->particles().velocity = steady->particles().velocity;
+    Meter meter(threads);
+    for (long s = explicit_steps(options, 2000); s > 0; --s) meter.step(*sim, end);
+    meter.finish_extrapolated(m, sim->particles().fluid_count, sim->time(), end);
+    m.error = l2_error(sim->particles(), ref);
+    m.note += ", from the implicit steady state";
+    return m;
+  });
+}
+
+// --- Newtonian dam break against Martin & Moyce --------------------------------------------------
+
+// Worst relative front error for T <= 3 after the best constant shift of at most 0.2 (as the
+// validation test measures it).
+double martin_moyce_error(const std::vector<double>& T, const std::vector<double>& Z) {
+  double best = 1e9;
+  for (double shift = -0.2; shift <= 0.2 + 1e-12; shift += 0.01) {
+    double worst = 0.0;
+    for (const auto& [t_ref, z_ref] : postproc::martin_moyce_front()) {
+      if (t_ref > 3.0 || t_ref + shift < 0.0) continue;
+      worst = std::max(worst, std::abs(postproc::interpolate(T, Z, t_ref + shift) - z_ref) / z_ref);
+    }
+    best = std::min(best, worst);
+  }
+  return best;
+}
+
+const std::vector<Variant>& dam_break_variants() {
+  static const std::vector<Variant> variants = {
+      {"default", {}},
+      {"implicit_viscosity", {"viscosity.scheme=implicit"}},
+      {"amg_pcg", {"pressure.solver=amg_pcg"}},
+      {"amg_one_sweep", {"pressure.solver=amg_pcg", "pressure.laplacian_correction=false"}},
+      {"cholmod", {"pressure.solver=cholmod"}}};
+  return variants;
+}
+
+std::vector<Measurement> dam_break(const Options& options) {
+  const auto levels = r0_levels(options, {0.01, 0.005, 0.0025}, {0.01});
+  return sweep("dam_break", options, dam_break_variants(), levels, [&](const Variant& variant, double r0, int threads) {
+    auto sim = testing::make_simulation<2>(
+        "dam_break_2d.json", joined({"time.end=1", "resolution.r0=" + std::to_string(r0)}, variant.overrides));
+    const double a = 0.1, time_scale = std::sqrt(2 * 9.81 / a);
+    std::vector<double> T, Z;
+    Meter meter(threads);
+    for (double t = 0.0; t <= 0.235; t += 0.0025) {
+      meter.advance(*sim, t);
+      const auto& q = sim->particles();
+      T.push_back(sim->time() * time_scale);
+      Z.push_back(postproc::surge_front<2>(q.position.leftCols(q.fluid_count), 0, r0) / a);
+    }
+    meter.advance(*sim, 1.0);
+    Measurement m;
+    m.case_name = "dam_break";
+    m.level = r0_text(r0);
+    meter.finish(m, sim->particles().fluid_count, sim->time());
+    m.error_name = "front vs Martin & Moyce";
+    m.error = martin_moyce_error(T, Z);
+    return m;
+  });
+}
+
+// --- Hydrostatic tank -------------------------------------------------------------------------
+
+std::vector<Measurement> hydrostatic(const Options& options) {
+  const std::vector<int> levels = options.smallest ? std::vector<int>{16} : std::vector<int>{16, 32, 64};
+  const std::vector<Variant> variants = {{"default", {}},
+                                         {"amg_pcg", {"pressure.solver=amg_pcg"}},
+                                         {"cholmod", {"pressure.solver=cholmod"}},
+                                         {"plain_projection", {"pressure.incremental=false"}}};
+  return sweep("hydrostatic", options, variants, levels, [&](const Variant& variant, int deep, int threads) {
+    const double H = 0.4, g = 9.81, rho = 1000.0, r0 = H / deep;
+    auto sim = testing::make_simulation<2>("hydrostatic_tank_2d.json",
+                                           joined({"resolution.r0=" + std::to_string(r0)}, variant.overrides));
+    const double time_scale = std::sqrt(H / g);
+    double worst_speed = 0.0;
+    Meter meter(threads);
+    for (int k = 1; k <= 10; ++k) {
+      meter.advance(*sim, 5.0 * k * time_scale);
+      const auto& q = sim->particles();
+      for (int b = 0; b < q.fluid_count; ++b) worst_speed = std::max(worst_speed, q.velocity.col(b).norm());
+    }
+    Measurement m;
+    m.case_name = "hydrostatic";
+    m.level = std::to_string(deep) + " particles deep";
+    meter.finish(m, sim->particles().fluid_count, sim->time());
+    const auto& q = sim->particles();
+    double bottom = 0.0;
+    int count = 0;
+    for (int b = 0; b < q.fluid_count; ++b)
+      if (q.position(1, b) < r0) {
+        bottom += q.pressure[b];
+        ++count;
+      }
+    bottom = bottom / std::max(count, 1) + rho * g * r0 / 2;
+    m.error_name = "bottom pressure";
+    m.error = std::abs(bottom - rho * g * H) / (rho * g * H);
+    m.error2_name = "max speed / sqrt(gH)";
+    m.error2 = worst_speed / std::sqrt(g * H);
+    return m;
+  });
+}
+
+// --- The paper's square-mould casting with fibres ---------------------------------------------
+
+struct CastingHistory {
+  std::vector<double> time, fill;
+  double orientation_x = std::nan("");  // <|e_x|> of the fibres whose centre is in the mould
+};
+
+double mould_orientation_x(const ParticleSet<2>& q, const Domain<2>& domain) {
+  double sum = 0.0;
+  int count = 0;
+  for (const auto& f : q.fibres) {
+    const Vec<2> a = q.position.col(f.first);
+    const Vec<2> d = domain.displacement(q.position.col(f.second), a);
+    const Vec<2> centre = a + 0.5 * d;
+    if (centre.x() < 0.0 || centre.x() > 0.2 || centre.y() < 0.0 || centre.y() > 0.2) continue;
+    sum += std::abs(d.x()) / d.norm();
+    ++count;
+  }
+  return count > 0 ? sum / count : std::nan("");
+}
+
+// Fill fraction every 0.05 s until the mix comes to rest (or time.end); timed by `meter`.
+CastingHistory cast(const std::vector<std::string>& overrides, Meter& meter, Measurement& m) {
+  const io::Scene scene = io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), overrides);
+  auto setup = io::make_setup<2>(scene);
+  Simulation<2> sim(setup.settings, geometry::seed_particles(setup.seeding));
+  const postproc::CastingMetrics metrics(setup.seeding.casting, setup.seeding.r0, setup.seeding.layers,
+                                         setup.settings.domain.lower, setup.settings.domain.upper);
+  CastingHistory history;
+  const double end = setup.settings.end_time;
+  for (double t = 0.0; t <= end + 1e-9 && sim.came_to_rest_at() < 0.0; t += 0.05) {
+    meter.advance(sim, t);
+    history.time.push_back(sim.time());
+    history.fill.push_back(metrics.sample(sim.particles()).mould_fill_fraction);
+  }
+  history.orientation_x = mould_orientation_x(sim.particles(), sim.settings().domain);
+  meter.finish(m, sim.particles().fluid_count, sim.time());
+  return history;
+}
+
+// Largest difference in fill fraction, the shorter history held at its last value.
+double fill_difference(const CastingHistory& run, const CastingHistory& ref) {
+  double worst = 0.0;
+  const double until = std::max(run.time.back(), ref.time.back());
+  for (double t = 0.0; t <= until + 1e-9; t += 0.05) {
+    auto at = [t](const CastingHistory& h) {
+      return t >= h.time.back() ? h.fill.back() : postproc::interpolate(h.time, h.fill, t);
+    };
+    worst = std::max(worst, std::abs(at(run) - at(ref)));
+  }
+  return worst;
+}
+
+std::vector<Measurement> casting(const Options& options) {
+  // 2 h < L: the fibre's ends may not be neighbours, so r0 < 30 mm / 2.6.
+  const auto levels = r0_levels(options, {0.01, 0.005, 0.0025}, {0.01});
+  const double reference_r0 = reference_level(options, levels);
+  const std::vector<Variant> variants = {
+      {"default", {}},
+      {"penalty", {"fibres.constraint=penalty"}},
+      {"amg_pcg", {"pressure.solver=amg_pcg", "viscosity.solver=amg_pcg"}},
+      {"explicit", {"viscosity.scheme=explicit"}, true}};
+  const int threads = *std::max_element(options.threads.begin(), options.threads.end());
+  Measurement ref_row;
+  ref_row.case_name = "casting";
+  ref_row.variant = "reference";
+  ref_row.level = r0_text(reference_r0);
+  ref_row.reference = true;
+  Meter ref_meter(threads);
+  const CastingHistory ref = cast({"resolution.r0=" + std::to_string(reference_r0)}, ref_meter, ref_row);
+  ref_row.note = "default settings";
+  if (options.report) options.report(ref_row);
+  std::vector<Measurement> rows{ref_row};
+  const auto measured = sweep("casting", options, variants, levels, [&](const Variant& variant, double r0, int t) {
+    Measurement m;
+    m.case_name = "casting";
+    m.level = r0_text(r0);
+    m.error_name = "fill fraction vs t";
+    m.error2_name = "<|e_x|> at the end";
+    const auto overrides = joined({"resolution.r0=" + std::to_string(r0)}, variant.overrides);
+    if (variant.extrapolate) {
+      // dt <= alpha2 r0^2 rho / (eta + m tau0), about 1e-10 s: the first steps, extrapolated to the
+      // reference's filling time.
+      const io::Scene scene = io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), overrides);
+      auto setup = io::make_setup<2>(scene);
+      Simulation<2> sim(setup.settings, geometry::seed_particles(setup.seeding));
+      Meter meter(t);
+      for (long s = explicit_steps(options, 2000); s > 0; --s) meter.step(sim, 1.0);
+      meter.finish_extrapolated(m, sim.particles().fluid_count, sim.time(), ref.time.back());
+      m.note += ", extrapolated to the reference's filling time; error not measured";
+      return m;
+    }
+    Meter meter(t);
+    const CastingHistory run = cast(overrides, meter, m);
+    m.error = fill_difference(run, ref);
+    m.error2 = std::abs(run.orientation_x - ref.orientation_x) / ref.orientation_x;
+    return m;
+  });
+  rows.insert(rows.end(), measured.begin(), measured.end());
+  return rows;
+}
+
+// --- The peers' dam break (4 m tank, 1.5 m column) ----------------------------------------------
+
+struct PeerResult {
+  double arrival = 0.0, run_up = 0.0;
+};
+
+PeerResult peer_run(const std::vector<std::string>& overrides, double r0, Meter& meter, Measurement& m) {
+  auto sim = testing::make_simulation<2>("dam_break_peer_2d.json", joined({"resolution.r0=" + std::to_string(r0)}, overrides));
+  PeerResult result;
+  const double far_wall = 4.0 - 2.0 * r0;
+  for (double t = 0.01; t <= 1.0 + 1e-9; t += 0.01) {
+    meter.advance(*sim, t);
+    const auto& q = sim->particles();
+    if (result.arrival == 0.0 && postproc::surge_front<2>(q.position.leftCols(q.fluid_count), 0, r0) >= far_wall)
+      result.arrival = sim->time();
+  }
+  const auto& q = sim->particles();
+  for (int a = 0; a < q.fluid_count; ++a)
+    if (q.position(0, a) > 3.9) result.run_up = std::max(result.run_up, q.position(1, a));
+  meter.finish(m, q.fluid_count, sim->time());
+  return result;
+}
+
+std::vector<Measurement> peer_dam_break(const Options& options) {
+  // r0 = 0.0237 m: 3969 particles, the peers' "about 4000"; 0.0106 m: 19881, "about 20000".
+  const auto levels = r0_levels(options, {0.0474, 0.0237, 0.0106}, {0.0948});
+  const double reference_r0 = reference_level(options, levels);
+  const int threads = *std::max_element(options.threads.begin(), options.threads.end());
+  Measurement ref_row;
+  ref_row.case_name = "peer_dam_break";
+  ref_row.variant = "reference";
+  ref_row.level = r0_text(reference_r0);
+  ref_row.reference = true;
+  Meter ref_meter(threads);
+  const PeerResult ref = peer_run({"pressure.solver=amg_pcg"}, reference_r0, ref_meter, ref_row);
+  ref_row.note = "default settings with amg_pcg";
+  if (options.report) options.report(ref_row);
+  std::vector<Measurement> rows{ref_row};
+  const std::vector<Variant> variants = {
+      {"default", {}},
+      {"amg_pcg", {"pressure.solver=amg_pcg"}},
+      {"amg_one_sweep", {"pressure.solver=amg_pcg", "pressure.laplacian_correction=false"}},
+      {"cholmod", {"pressure.solver=cholmod"}}};
+  const auto measured = sweep("peer_dam_break", options, variants, levels, [&](const Variant& variant, double r0, int t) {
+    Measurement m;
+    m.case_name = "peer_dam_break";
+    m.level = r0_text(r0);
+    Meter meter(t);
+    const PeerResult run = peer_run(variant.overrides, r0, meter, m);
+    m.error_name = "front arrival at the far wall";
+    m.error = std::abs(run.arrival - ref.arrival) / ref.arrival;
+    m.error2_name = "run-up at 1 s";
+    m.error2 = std::abs(run.run_up - ref.run_up) / ref.run_up;
+    return m;
+  });
+  rows.insert(rows.end(), measured.begin(), measured.end());
+  return rows;
+}
+
+// --- Per-step cost against N ----------------------------------------------------------------
+
+std::vector<Measurement> scaling(const Options& options) {
+  // The peers' dam break from rest, r0 halved four times: 3969 to about 1e6 particles.
+  const auto levels =
+      r0_levels(options, {0.0237, 0.01185, 0.005925, 0.0029625, 0.00148125}, {0.0237, 0.01185});
+  const std::vector<Variant> variants = {{"default", {}}, {"amg_pcg", {"pressure.solver=amg_pcg"}}};
+  return sweep("scaling", options, variants, levels, [&](const Variant& variant, double r0, int threads) {
+    auto sim = testing::make_simulation<2>("dam_break_peer_2d.json", joined({"resolution.r0=" + std::to_string(r0)}, variant.overrides));
+    omp_set_num_threads(threads);
+    for (int s = 0; s < 2; ++s) sim->step(1.0);  // warm-up: first allocations, the initial pressure
+    Measurement m;
+    m.case_name = "scaling";
+    m.level = r0_text(r0);
+    Meter meter(threads);
+    const double start = sim->time();
+    for (int s = 0; s < 5; ++s) meter.step(*sim, 1.0);
+    meter.finish(m, sim->particles().fluid_count, sim->time() - start);
+    m.error_name = "none (cost per step only)";
+    return m;
+  });
+}
+
+}  // namespace
+
+const std::vector<Case>& cases() {
+  static const std::vector<Case> all = {
+      {"poiseuille",
+       "Bingham plane Poiseuille (examples/poiseuille_bingham_2d.json, xi = 0.25, m = 1000 s) from rest to t = 1 s; "
+       "error: relative L2 norm of u - u_ref against the regularised reference (VALIDATION.md 1b). Explicit "
+       "viscosity starts from the implicit steady state and is extrapolated to t = 1 s.",
+       poiseuille},
+      {"dam_break",
+       "Newtonian dam break, column height 2 x width (examples/dam_break_2d.json), 1 s; error: worst relative surge "
+       "front error against Martin & Moyce for T <= 3 after the best time shift of at most 0.2.",
+       dam_break},
+      {"hydrostatic",
+       "Hydrostatic tank (examples/hydrostatic_tank_2d.json), H = 0.4 m, to t sqrt(g/H) = 50; errors: floor pressure "
+       "against rho g H, and the largest speed seen over sqrt(g H).",
+       hydrostatic},
+      {"casting",
+       "The paper's square-mould filling (examples/paper/square_gap50_uhpscc1.json: UHPSCC1, 2.5 % of 30 mm fibres) "
+       "until the mix comes to rest; errors against a reference at half the finest r0 (4x its particles): the largest "
+       "difference in mould fill fraction over time, and the relative difference in the fibres' <|e_x|> in the mould "
+       "at the end. Explicit viscosity (the paper's scheme, dt from eq. 12 with mu = eta + m tau0) runs its first "
+       "steps and is extrapolated to the reference's filling time.",
+       casting},
+      {"peer_dam_break",
+       "The peers' dam break (examples/dam_break_peer_2d.json: 4 m tank, 1.5 m water column), 1 s; errors against a "
+       "reference at half the finest r0: the time the front reaches the far wall, and the run-up height at 1 s.",
+       peer_dam_break},
+      {"scaling",
+       "Cost per step against N: the peers' dam break from rest, 5 steps after 2 warm-up steps, r0 halved from "
+       "0.0237 m (3969 particles) to about 1e6 particles.",
+       scaling},
+  };
+  return all;
+}
+
+}  // namespace fibresph::bench

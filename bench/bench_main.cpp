@@ -1,0 +1,145 @@
+// fibresph-bench: the speed-against-error suite of issue 6 (not a test; no timing is asserted).
+// For each case it sweeps resolution levels a factor 2 apart in r0 and solver variants, at each
+// thread count asked for, and prints a line per run; at the end it writes every run as CSV, a PNG
+// per case of error against wall time, and (with --markdown) the tables into docs/benchmarks.md.
+//
+//   fibresph-bench [--cases NAME,...] [--variants NAME,...] [--threads N,...] [--smallest]
+//                  [--explicit-steps N] [--levels R0,...] [--reference R0] [--csv FILE] [--plots PREFIX]
+//                  [--markdown FILE] [--list]
+// --levels and --reference set the r0 of the cases swept in r0 (dam_break, casting, peer_dam_break, scaling).
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bench_cases.hpp"
+#include "bench_report.hpp"
+#include "postproc/private_x_server.hpp"
+
+using namespace fibresph;
+
+namespace {
+
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> items;
+  for (std::size_t start = 0, comma; start <= list.size(); start = comma + 1) {
+    comma = list.find(',', start);
+    if (comma == std::string::npos) comma = list.size();
+    if (comma > start) items.push_back(list.substr(start, comma - start));
+  }
+  return items;
+}
+
+[[noreturn]] void usage(const std::string& problem) {
+  std::fprintf(stderr,
+               "fibresph-bench: %s\n"
+               "usage: fibresph-bench [--cases NAME,...] [--variants NAME,...] [--threads N,...] [--smallest]\n"
+               "                      [--explicit-steps N] [--levels R0,...] [--reference R0] [--csv FILE]\n"
+               "                      [--plots PREFIX] [--markdown FILE] [--list]\n",
+               problem.c_str());
+  std::exit(2);
+}
+
+double positive_number(const std::string& text, const std::string& option) {
+  try {
+    std::size_t used = 0;
+    const double value = std::stod(text, &used);
+    if (used == text.size() && value > 0.0 && std::isfinite(value)) return value;
+  } catch (const std::exception&) {
+  }
+  usage(option + " needs positive numbers, got '" + text + "'");
+}
+
+int positive_integer(const std::string& text, const std::string& option) {
+  try {
+    std::size_t used = 0;
+    const long value = std::stol(text, &used);
+    if (used == text.size() && value > 0 && value < 1000000000) return static_cast<int>(value);
+  } catch (const std::exception&) {
+  }
+  usage(option + " needs a positive integer, got '" + text + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bench::Options options;
+  options.threads = {omp_get_max_threads()};
+  std::vector<std::string> names;
+  std::string csv = "bench.csv", plots = "bench-", markdown_file;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--smallest") {
+      options.smallest = true;
+    } else if (a == "--list") {
+      for (const auto& c : bench::cases()) std::printf("%-15s %s\n", c.name.c_str(), c.description.c_str());
+      return 0;
+    } else if (a == "--cases" && has_value) {
+      names = split(argv[++i]);
+    } else if (a == "--variants" && has_value) {
+      options.variants = split(argv[++i]);
+    } else if (a == "--threads" && has_value) {
+      options.threads.clear();
+      for (const auto& t : split(argv[++i])) options.threads.push_back(positive_integer(t, "--threads"));
+    } else if (a == "--explicit-steps" && has_value) {
+      options.explicit_steps = positive_integer(argv[++i], "--explicit-steps");
+    } else if (a == "--levels" && has_value) {
+      for (const auto& r0 : split(argv[++i])) options.levels.push_back(positive_number(r0, "--levels"));
+    } else if (a == "--reference" && has_value) {
+      options.reference_r0 = positive_number(argv[++i], "--reference");
+    } else if (a == "--csv" && has_value) {
+      csv = argv[++i];
+    } else if (a == "--plots" && has_value) {
+      plots = argv[++i];
+    } else if (a == "--markdown" && has_value) {
+      markdown_file = argv[++i];
+    } else {
+      usage("unknown or incomplete argument '" + a + "'");
+    }
+  }
+  if (options.threads.empty()) usage("--threads is empty");
+  std::vector<bench::Case> chosen;
+  for (const auto& c : bench::cases())
+    if (names.empty() || std::find(names.begin(), names.end(), c.name) != names.end()) chosen.push_back(c);
+  for (const auto& n : names) {
+    bool known = false;
+    for (const auto& c : bench::cases()) known = known || c.name == n;
+    if (!known) usage("unknown case '" + n + "' (--list shows them)");
+  }
+  const auto context = bench::current_context(argc, argv);
+  std::printf("fibresph-bench on %s, commit %s, %s\n", context.machine.c_str(), context.commit.c_str(),
+              context.date.c_str());
+  bench::print_header();
+  options.report = bench::print_row;
+  std::vector<bench::Measurement> rows;
+  try {
+    for (const auto& c : chosen) {
+      const auto measured = c.run(options);
+      rows.insert(rows.end(), measured.begin(), measured.end());
+      bench::write_csv(csv, rows);  // after every case, so that a long sweep keeps what it measured
+    }
+    std::map<std::string, std::filesystem::path> pngs;
+    {
+      postproc::PrivateXServer display;
+      pngs = bench::write_plots(plots, rows);
+    }
+    std::printf("wrote %s and %zu plot(s) %s*.png\n", csv.c_str(), pngs.size(), plots.c_str());
+    if (!markdown_file.empty()) {
+      const auto folder = std::filesystem::absolute(markdown_file).parent_path();
+      for (const auto& c : chosen)
+        if (const auto text = bench::markdown(c, rows, context, pngs, folder); !text.empty())
+          bench::splice_markdown(markdown_file, c.name, text);
+      std::printf("updated %s\n", markdown_file.c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fibresph-bench: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
