@@ -9,10 +9,12 @@
 #include <cmath>
 #include <fstream>
 #include <memory>
+#include <type_traits>
 
 #include "postproc/casting_metrics.hpp"
 #include "postproc/poiseuille_reference.hpp"
 #include "postproc/surge_front.hpp"
+#include "support/hard_cases.hpp"
 #include "support/poiseuille_channel.hpp"
 #include "support/scene_runner.hpp"
 
@@ -26,6 +28,7 @@ struct Variant {
   std::string name;
   std::vector<std::string> overrides;
   bool extrapolate = false;  // explicit viscosity: a short run, extrapolated to the whole one
+  double finest_r0 = 0.0;    // levels of smaller r0 are not run with this variant (too slow to be worth it)
 };
 
 std::vector<Variant> selected(const std::vector<Variant>& all, const Options& options) {
@@ -74,9 +77,12 @@ class Meter {
   template <int D>
   void step(Simulation<D>& sim, double max_dt) {
     sim.step(max_dt);
+    count(sim.last_record());
+  }
+  void count(const StepRecord& record) {
     ++steps_;
-    ppe_ += sim.last_record().ppe_iterations;
-    viscous_ += sim.last_record().viscous_iterations;
+    ppe_ += record.ppe_iterations;
+    viscous_ += record.viscous_iterations;
   }
   template <int D>
   void advance(Simulation<D>& sim, double until) {
@@ -124,6 +130,8 @@ std::vector<Measurement> sweep(const std::string& case_name, const Options& opti
   for (const auto& variant : selected(variants, options))
     for (const Level& level : levels)
       for (int threads : options.threads) {
+        if constexpr (std::is_floating_point_v<Level>)
+          if (level < variant.finest_r0) continue;
         Measurement m;
         try {
           m = run_one(variant, level, threads);
@@ -321,7 +329,20 @@ double mould_orientation_x(const ParticleSet<2>& q, const Domain<2>& domain) {
   return count > 0 ? sum / count : std::nan("");
 }
 
-// Fill fraction every 0.05 s until the mix comes to rest (or time.end); timed by `meter`.
+// Counts the steps and samples the fill fraction at every output frame (the scene's 0.05 s).
+struct CastObserver : SimulationObserver<2> {
+  CastObserver(Meter& m, const postproc::CastingMetrics& c, CastingHistory& h) : meter(m), metrics(c), history(h) {}
+  void on_step(const ParticleSet<2>&, const StepRecord& record) override { meter.count(record); }
+  void on_frame(const ParticleSet<2>& particles, const StepRecord& record, bool) override {
+    history.time.push_back(record.time);
+    history.fill.push_back(metrics.sample(particles).mould_fill_fraction);
+  }
+  Meter& meter;
+  const postproc::CastingMetrics& metrics;
+  CastingHistory& history;
+};
+
+// The casting as `fibresph run` runs it, until the mix comes to rest (or time.end); timed by `meter`.
 CastingHistory cast(const std::vector<std::string>& overrides, Meter& meter, Measurement& m) {
   const io::Scene scene = io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), overrides);
   auto setup = io::make_setup<2>(scene);
@@ -329,12 +350,8 @@ CastingHistory cast(const std::vector<std::string>& overrides, Meter& meter, Mea
   const postproc::CastingMetrics metrics(setup.seeding.casting, setup.seeding.r0, setup.seeding.layers,
                                          setup.settings.domain.lower, setup.settings.domain.upper);
   CastingHistory history;
-  const double end = setup.settings.end_time;
-  for (double t = 0.0; t <= end + 1e-9 && sim.came_to_rest_at() < 0.0; t += 0.05) {
-    meter.advance(sim, t);
-    history.time.push_back(sim.time());
-    history.fill.push_back(metrics.sample(sim.particles()).mould_fill_fraction);
-  }
+  CastObserver observer(meter, metrics, history);
+  sim.run(observer);
   history.orientation_x = mould_orientation_x(sim.particles(), sim.settings().domain);
   meter.finish(m, sim.particles().fluid_count, sim.time());
   return history;
@@ -361,11 +378,14 @@ std::vector<Measurement> casting(const Options& options) {
       {"default", {}},
       {"penalty", {"fibres.constraint=penalty"}},
       {"amg_pcg", {"pressure.solver=amg_pcg", "viscosity.solver=amg_pcg"}},
-      {"explicit", {"viscosity.scheme=explicit"}, true}};
+      // A short time.end: the scene check refuses an explicit run of more than 1e9 steps.
+      {"explicit", {"viscosity.scheme=explicit", "time.end=1e-4"}, true}};
   const int threads = *std::max_element(options.threads.begin(), options.threads.end());
   Measurement ref_row;
   ref_row.case_name = "casting";
   ref_row.variant = "reference";
+  ref_row.error_name = "fill fraction vs t";
+  ref_row.error2_name = "<|e_x|> at the end";
   ref_row.level = r0_text(reference_r0);
   ref_row.reference = true;
   Meter ref_meter(threads);
@@ -412,11 +432,16 @@ PeerResult peer_run(const std::vector<std::string>& overrides, double r0, Meter&
   auto sim = testing::make_simulation<2>("dam_break_peer_2d.json", joined({"resolution.r0=" + std::to_string(r0)}, overrides));
   PeerResult result;
   const double far_wall = 4.0 - 2.0 * r0;
+  double last_time = 0.0, last_front = 1.5;
   for (double t = 0.01; t <= 1.0 + 1e-9; t += 0.01) {
     meter.advance(*sim, t);
     const auto& q = sim->particles();
-    if (result.arrival == 0.0 && postproc::surge_front<2>(q.position.leftCols(q.fluid_count), 0, r0) >= far_wall)
-      result.arrival = sim->time();
+    const double front = postproc::surge_front<2>(q.position.leftCols(q.fluid_count), 0, r0);
+    // The arrival between two samples, interpolated linearly in the front position.
+    if (result.arrival == 0.0 && front >= far_wall)
+      result.arrival = last_time + (sim->time() - last_time) * (far_wall - last_front) / std::max(front - last_front, 1e-12);
+    last_time = sim->time();
+    last_front = front;
   }
   const auto& q = sim->particles();
   for (int a = 0; a < q.fluid_count; ++a)
@@ -433,6 +458,8 @@ std::vector<Measurement> peer_dam_break(const Options& options) {
   Measurement ref_row;
   ref_row.case_name = "peer_dam_break";
   ref_row.variant = "reference";
+  ref_row.error_name = "front arrival at the far wall";
+  ref_row.error2_name = "run-up at 1 s";
   ref_row.level = r0_text(reference_r0);
   ref_row.reference = true;
   Meter ref_meter(threads);
@@ -467,7 +494,8 @@ std::vector<Measurement> scaling(const Options& options) {
   // The peers' dam break from rest, r0 halved four times: 3969 to about 1e6 particles.
   const auto levels =
       r0_levels(options, {0.0237, 0.01185, 0.005925, 0.0029625, 0.00148125}, {0.0237, 0.01185});
-  const std::vector<Variant> variants = {{"default", {}}, {"amg_pcg", {"pressure.solver=amg_pcg"}}};
+  // Incomplete-Cholesky CG needs ever more iterations as N grows: not run at 1e6.
+  const std::vector<Variant> variants = {{"default", {}, false, 0.0029}, {"amg_pcg", {"pressure.solver=amg_pcg"}}};
   return sweep("scaling", options, variants, levels, [&](const Variant& variant, double r0, int threads) {
     auto sim = testing::make_simulation<2>("dam_break_peer_2d.json", joined({"resolution.r0=" + std::to_string(r0)}, variant.overrides));
     omp_set_num_threads(threads);
@@ -480,6 +508,38 @@ std::vector<Measurement> scaling(const Options& options) {
     for (int s = 0; s < 5; ++s) meter.step(*sim, 1.0);
     meter.finish(m, sim->particles().fluid_count, sim->time() - start);
     m.error_name = "none (cost per step only)";
+    return m;
+  });
+}
+
+// --- Hard cases: the dt reached and the solver iterations -----------------------------------
+
+std::vector<Measurement> hard_cases(const Options& options) {
+  std::vector<Variant> variants;
+  for (const auto& h : testing::hard_cases()) variants.push_back({h.name, h.run_overrides()});
+  if (options.smallest) variants.resize(2);
+  return sweep("hard_cases", options, variants, std::vector<int>{0}, [&](const Variant& variant, int, int threads) {
+    const io::Scene scene = io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), variant.overrides);
+    auto setup = io::make_setup<2>(scene);
+    Simulation<2> sim(setup.settings, geometry::seed_particles(setup.seeding));
+    const postproc::CastingMetrics metrics(setup.seeding.casting, setup.seeding.r0, setup.seeding.layers,
+                                           setup.settings.domain.lower, setup.settings.domain.upper);
+    Measurement m;
+    m.case_name = "hard_cases";
+    m.level = r0_text(setup.settings.r0);
+    double smallest_dt = 1e300;
+    Meter meter(threads);
+    while (sim.time() < setup.settings.end_time - 1e-12) {
+      meter.step(sim, setup.settings.end_time - sim.time());
+      smallest_dt = std::min(smallest_dt, sim.last_record().dt);
+    }
+    meter.finish(m, sim.particles().fluid_count, sim.time());
+    const auto sample = metrics.sample(sim.particles());
+    m.error_name = "none (stability: runs to the end)";
+    char note[160];
+    std::snprintf(note, sizeof note, "smallest dt %.3g s, mould fill %.3f, leaked %d", smallest_dt,
+                  sample.mould_fill_fraction, sample.leaked);
+    m.note = note;
     return m;
   });
 }
@@ -516,6 +576,11 @@ const std::vector<Case>& cases() {
        "Cost per step against N: the peers' dam break from rest, 5 steps after 2 warm-up steps, r0 halved from "
        "0.0237 m (3969 particles) to about 1e6 particles.",
        scaling},
+      {"hard_cases",
+       "The stability cases of tests/validation/test_hard_cases.cpp (the square casting at r0 = 10 mm: m = 1e7 and "
+       "1e2, tau0 = 5000 Pa, eta = 1000 and 0.01 Pa s, a 300 mm drop, an outlet 3 r0 wide, fibres at 10 % at "
+       "r0 = 5 mm), each to its end: the dt reached and the solver iterations; no error measure.",
+       hard_cases},
   };
   return all;
 }

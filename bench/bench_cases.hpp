@@ -26,7 +26,7 @@ struct Case {
   std::function<std::vector<Measurement>(const Options&)> run;
 };
 
-// poiseuille, dam_break, hydrostatic, casting, peer_dam_break, scaling.
+// poiseuille, dam_break, hydrostatic, casting, peer_dam_break, scaling, hard_cases.
 const std::vector<Case>& cases();
 
 }  // namespace fibresph::bench

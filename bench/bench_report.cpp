@@ -144,7 +144,9 @@ std::string markdown(const Case& c, const std::vector<Measurement>& rows, const 
   md << "### " << c.name << "\n\n" << c.description << "\n\nMeasured by `" << context.command << "` on "
      << context.machine << ", commit " << context.commit << ", " << context.date
      << ". Release build. `*`: steps and wall time extrapolated from a short run (the note says how many steps "
-        "were measured). Peak memory: the process's resident-set high-water mark during the run.\n\n";
+        "were measured). Peak memory: the bench process's resident-set high-water mark at the end of the run; the "
+        "runs share the process, so after a larger run it shows what the allocator kept (exact for the largest "
+        "run).\n\n";
   md << "| variant | level | threads | particles | steps | mean dt [s] | wall [s] | particle-steps/s | PPE it/step | "
         "viscous it/step | peak memory [MB] | "
      << first.error_name << " | " << (first.error2_name.empty() ? "-" : first.error2_name) << " | note |\n";

@@ -20,7 +20,11 @@ struct Measurement {
   double particle_steps_per_second = 0.0;
   double ppe_iterations_per_step = 0.0;
   double viscous_iterations_per_step = 0.0;
-  double peak_memory_mb = 0.0;  // resident-set high-water mark of the run
+  // Resident-set high-water mark of the bench process at the end of the run. The runs of a sweep
+  // share the process and the allocator keeps what an earlier, larger run took, so only the
+  // largest run of a sweep is measured exactly (the mark is reset before each run, which lowers
+  // it to what the process holds, not to zero).
+  double peak_memory_mb = 0.0;
   int threads = 1;
   std::string error_name;        // the case's error measure, e.g. "L2 velocity"
   double error = std::nan("");   // relative, against the reference; NaN where not measured

@@ -8,17 +8,13 @@
 #include <gtest/gtest.h>
 
 #include "postproc/casting_metrics.hpp"
+#include "support/hard_cases.hpp"
 #include "support/scene_runner.hpp"
 
 namespace fibresph {
 namespace {
 
-struct HardCase {
-  std::string name;
-  std::vector<std::string> overrides;
-  double end = 1.5;
-  friend void PrintTo(const HardCase& c, std::ostream* os) { *os << c.name; }
-};
+using testing::HardCase;
 
 struct Tally : SimulationObserver<2> {
   explicit Tally(const postproc::CastingMetrics& m) : metrics(m) {}
@@ -42,12 +38,7 @@ class HardCases : public ::testing::TestWithParam<HardCase> {};
 
 TEST_P(HardCases, RunToTheEndWithoutTrippingAGuard) {
   const auto& c = GetParam();
-  auto overrides = c.overrides;
-  overrides.push_back("time.end=" + std::to_string(c.end));
-  overrides.push_back("time.rest_speed=0");  // run the whole time, even when the mix rests
-  if (std::none_of(overrides.begin(), overrides.end(), [](const std::string& o) { return o.rfind("resolution.r0", 0) == 0; }))
-    overrides.push_back("resolution.r0=0.01");
-  const io::Scene scene = io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), overrides);
+  const io::Scene scene = io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), c.run_overrides());
   auto setup = io::make_setup<2>(scene);
   Simulation<2> sim(setup.settings, geometry::seed_particles(setup.seeding));
   const postproc::CastingMetrics metrics(setup.seeding.casting, setup.seeding.r0, setup.seeding.layers,
@@ -81,16 +72,7 @@ TEST_P(HardCases, RunToTheEndWithoutTrippingAGuard) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Casting, HardCases,
-    ::testing::Values(HardCase{"stiff_regularisation_m_1e7", {"material.m=1e7"}},
-                      HardCase{"soft_regularisation_m_1e2", {"material.m=100"}},
-                      HardCase{"yield_stress_holds_everything", {"material.tau0=5000"}, 0.5},
-                      HardCase{"paste_eta_1000", {"material.eta=1000"}, 2.0},
-                      HardCase{"nearly_inviscid_eta_0_01", {"material.eta=0.01"}},
-                      HardCase{"drop_300_mm", {"hoppers.0.outlet_centre=[0.1,0.5]", "domain.max=[0.35,0.85]"}},
-                      HardCase{"outlet_3_r0_wide", {"hoppers.0.outlet_width=0.03", "hoppers.0.height=0.35", "domain.max=[0.35,0.7]"}},
-                      HardCase{"fibres_at_10_percent", {"resolution.r0=0.005", "fibres.volume_fraction=0.1"}, 0.5}),
+INSTANTIATE_TEST_SUITE_P(Casting, HardCases, ::testing::ValuesIn(testing::hard_cases()),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace
