@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -60,8 +61,26 @@ PrivateXServer::PrivateXServer() {
 void PrivateXServer::start() {
   const char* display = std::getenv("DISPLAY");
   if (display && *display) {
-    display_ = display;
-    return;
+    // VTK aborts the process when it cannot connect, so a local display (":N" or ":N.S") is
+    // checked first, for up to 5 s: under load an Xvfb shared by parallel tests has been seen
+    // not to answer (CI, "bad X server connection"). One that never answers is replaced by a
+    // private Xvfb.
+    const std::string value = display;
+    if (value[0] != ':') {
+      display_ = value;
+      return;
+    }
+    const std::string number = value.substr(1, value.find('.') == std::string::npos ? std::string::npos : value.find('.') - 1);
+    for (int tries = 0; tries < 50; ++tries) {
+      if (accepts_connections(number)) {
+        display_ = value;
+        return;
+      }
+      ::usleep(100000);
+    }
+    std::fprintf(stderr, "fibresph: warning: the X server of DISPLAY=%s does not accept connections; starting a private Xvfb\n",
+                 value.c_str());
+    ::unsetenv("DISPLAY");
   }
   const std::string xvfb = find_in_path("Xvfb");
   if (xvfb.empty())
