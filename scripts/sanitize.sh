@@ -13,7 +13,7 @@ flags="-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=und
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" >/dev/null
 # Only what the unit tests need (the validation tests and the bench stay out of this build).
-cmake --build build-asan -j"$jobs" --target fibresph test_sim test_geometry test_io test_postproc
+cmake --build build-asan -j"$jobs" --target fibresph fibresph-bench test_sim test_geometry test_io test_postproc
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:detect_stack_use_after_return=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cd build-asan
