@@ -626,6 +626,7 @@ SceneSetup<D> make_setup(const Scene& scene) {
   c.alpha1 = s["time"]["alpha1"];
   c.alpha2 = s["time"]["alpha2"];
   c.force_coefficient = s["time"]["force_coefficient"];
+  c.pressure_coefficient = s["time"]["pressure_coefficient"];
   c.fixed_dt = s["time"]["dt"];
   c.max_dt = s["time"]["dt_max"];
   c.output_interval = s["output"]["interval"];

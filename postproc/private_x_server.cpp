@@ -109,7 +109,7 @@ void PrivateXServer::start() {
   pid_ = pid;
   std::string number;
   pollfd wait{pipe_fds[0], POLLIN, 0};
-  for (int tries = 0; tries < 100; ++tries) {  // up to 10 s
+  for (int tries = 0; tries < 300; ++tries) {  // up to 30 s: Xvfb starts slowly on a loaded machine
     if (::poll(&wait, 1, 100) > 0) {
       char buffer[16];
       const ssize_t n = ::read(pipe_fds[0], buffer, sizeof buffer);
@@ -127,7 +127,7 @@ void PrivateXServer::start() {
     throw DisplayError("no DISPLAY is set and the private Xvfb (" + xvfb + ") did not start; try 'xvfb-run -a fibresph ...'");
   }
   bool ready = false;
-  for (int tries = 0; tries < 50 && !ready; ++tries) {  // up to 5 s
+  for (int tries = 0; tries < 150 && !ready; ++tries) {  // up to 15 s
     ready = accepts_connections(number);
     if (!ready) ::usleep(100000);
   }

@@ -121,6 +121,10 @@ struct SimulationSettings {
   // dt <= c sqrt(h / |g|): bounds the first steps from rest, and the steps of a mix at rest, where
   // c = 0.25 (Monaghan's usual value) let a settled casting oscillate and blow up (docs/paper-scenes.md).
   double force_coefficient = 0.1;
+  // dt <= c h / sqrt(2 p_max / rho) with the symmetric pressure gradient: its 2 p_a sum V_b grad W
+  // part pushes particles apart like a weakly compressible fluid whose sound speed is
+  // sqrt(2 p / rho), so dt needs that wave's CFL bound (sim/time_step.hpp).
+  double pressure_coefficient = 0.5;
   double fixed_dt = 0.0;      // > 0: constant time step
   double max_dt = 0.0;        // > 0: upper bound on the adaptive step
 

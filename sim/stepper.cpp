@@ -55,7 +55,7 @@ void Stepper<D>::initialise_pressure() {
   prepare();
   const int n = particles_.fluid_count;
   const double max_speed = n > 0 ? particles_.velocity.leftCols(n).colwise().norm().maxCoeff() : 0.0;
-  const double dt = time_step(settings_, max_speed, settings_.rheology.max_viscosity()).dt;
+  const double dt = time_step(settings_, max_speed, settings_.rheology.max_viscosity(), 0.0).dt;
   const VecArray<D> velocity = particles_.velocity;
   u_star_ = particles_.velocity;
   for (int a = 0; a < n; ++a) u_star_.col(a) += dt * settings_.gravity;
@@ -77,7 +77,14 @@ StepReport Stepper<D>::step(double max_dt) {
   const int n = particles_.fluid_count;
   const double max_speed = n > 0 ? particles_.velocity.leftCols(n).colwise().norm().maxCoeff() : 0.0;
   const double max_mu = n > 0 ? particles_.effective_viscosity.maxCoeff() : 0.0;
-  report.limits = time_step(settings_, max_speed, max_mu);
+  // The last step's pressure bounds this one's (the symmetric gradient's wave limit); before the
+  // first solve, the hydrostatic head of the fluid's extent along gravity stands in for it.
+  double max_pressure = n > 0 ? particles_.pressure.head(n).maxCoeff() : 0.0;
+  if (max_pressure == 0.0 && n > 0 && settings_.gravity.norm() > 0.0) {
+    const Eigen::RowVectorXd depth = settings_.gravity.normalized().transpose() * particles_.position.leftCols(n);
+    max_pressure = settings_.density * settings_.gravity.norm() * (depth.maxCoeff() - depth.minCoeff());
+  }
+  report.limits = time_step(settings_, max_speed, max_mu, max_pressure);
   const double dt = std::min(report.limits.dt, max_dt);
   report.dt = dt;
   viscous_.use_explicit(report.limits.explicit_viscosity);

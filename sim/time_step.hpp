@@ -2,6 +2,15 @@
 // Time-step size, paper eq. 12: dt = min(alpha1 r0 / V_max, alpha2 r0^2 rho / mu), the viscous
 // limit only for explicit viscosity, plus the usual body-force limit c sqrt(h / |g|) (VALIDATION.md
 // section 7), which bounds the first steps of a flow that starts from rest.
+//
+// With the symmetric pressure gradient of the corrector, -1/rho sum V_b (p_a + p_b) grad W, one more:
+// its part -2 p_a / rho sum V_b grad W is zero on a regular lattice but pushes particles apart
+// wherever they bunch, as the pressure of a weakly compressible fluid with c^2 = 2 p / rho would.
+// That stiffness is not seen by the PPE, so an explicit wave CFL bound applies,
+// dt <= c_p h / sqrt(2 p_max / rho). Its ratio to the body-force limit falls as sqrt(h g) / c, so
+// coarse runs keep it unawares and fine ones break it: without it the peers' dam break at 1e6 particles (h/c = 3.6e-4 s, dt 6e-4 to
+// 1.4e-3 s) paired its floor rows and blew up in six steps, and a settled casting at r0 = 5 mm
+// pulsed and blew up at dt = 2 h/c (docs/benchmarks.md).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,12 +23,14 @@ struct TimeStepLimits {
   double cfl = std::numeric_limits<double>::infinity();
   double viscous = std::numeric_limits<double>::infinity();
   double force = std::numeric_limits<double>::infinity();
+  double pressure = std::numeric_limits<double>::infinity();  // the symmetric gradient's wave bound
   double dt = 0.0;
   bool explicit_viscosity = false;  // the viscous term of this step is explicit
 };
 
 template <int D>
-TimeStepLimits time_step(const SimulationSettings<D>& s, double max_speed, double max_viscosity) {
+TimeStepLimits time_step(const SimulationSettings<D>& s, double max_speed, double max_viscosity,
+                         double max_pressure) {
   TimeStepLimits limits;
   if (s.viscosity_scheme != ViscosityScheme::implicit && max_viscosity > 0.0)
     limits.viscous = s.alpha2 * s.r0 * s.r0 * s.density / max_viscosity;
@@ -32,7 +43,9 @@ TimeStepLimits time_step(const SimulationSettings<D>& s, double max_speed, doubl
   if (max_speed > 0.0) limits.cfl = s.alpha1 * s.r0 / max_speed;
   const double g = s.gravity.norm();
   if (g > 0.0) limits.force = s.force_coefficient * std::sqrt(s.h() / g);
-  limits.dt = std::min(limits.cfl, limits.force);
+  if (s.pressure_gradient == PressureGradient::symmetric && !s.incremental_pressure && max_pressure > 0.0)
+    limits.pressure = s.pressure_coefficient * s.h() / std::sqrt(2.0 * max_pressure / s.density);
+  limits.dt = std::min({limits.cfl, limits.force, limits.pressure});
   if (s.max_dt > 0.0) limits.dt = std::min(limits.dt, s.max_dt);
   if (!std::isfinite(limits.dt)) limits.dt = s.output_interval;  // nothing moves and nothing pulls
   if (s.viscosity_scheme == ViscosityScheme::explicit_) {

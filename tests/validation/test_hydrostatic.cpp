@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
+
+#include "sim/guards.hpp"
 
 #include "support/scene_runner.hpp"
 
@@ -53,6 +57,48 @@ void check_tank(const std::string& example) {
 }
 
 TEST(HydrostaticTank, StaysAtRest2D) { check_tank<2>("hydrostatic_tank_2d.json"); }
+
+// The symmetric pressure gradient of the plain projection (sim/time_step.hpp) acts as a fluid of
+// sound speed c = sqrt(2 p / rho): the tank, whose body-force limit alone would allow 3 h / c at
+// time.force_coefficient = 0.3, pairs its rows and blows up within 0.1 s when that wave limit is
+// lifted (time.pressure_coefficient = 10), and stays stable under the default 0.5.
+std::vector<std::string> symmetric_tank(double pressure_coefficient) {
+  return {"pressure.incremental=false", "pressure.gradient=symmetric", "time.force_coefficient=0.3",
+          "time.pressure_coefficient=" + std::to_string(pressure_coefficient)};
+}
+
+TEST(HydrostaticTank, SymmetricGradientNeedsItsPressureWaveLimit) {
+  auto sim = testing::make_simulation<2>("hydrostatic_tank_2d.json", symmetric_tank(10.0));
+  EXPECT_THROW(sim->advance(0.1), InstabilityError);
+}
+
+TEST(HydrostaticTank, SymmetricGradientKeepsToItsPressureWaveLimit) {
+  auto sim = testing::make_simulation<2>("hydrostatic_tank_2d.json", symmetric_tank(0.5));
+  const auto& s = sim->settings();
+  const auto& q = sim->particles();
+  const double H = 0.4, g = 9.81;
+  double smallest_ratio = 1e300;
+  while (sim->time() < 0.3) {
+    const double before = sim->time();
+    // Before the first solve the stepper takes the hydrostatic head of the fluid's extent.
+    const double p_max = before == 0.0 ? s.density * g * (H - s.r0) : q.pressure.head(q.fluid_count).maxCoeff();
+    const double limit = p_max > 0 ? 0.5 * s.h() / std::sqrt(2.0 * p_max / s.density) : 1e300;
+    sim->step(0.3 - before);
+    EXPECT_LE(sim->time() - before, limit * (1 + 1e-12)) << "t = " << before;
+    smallest_ratio = std::min(smallest_ratio, limit / (0.3 * std::sqrt(s.h() / g)));
+  }
+  double worst_speed = 0.0;
+  for (int a = 0; a < q.fluid_count; ++a) {
+    worst_speed = std::max(worst_speed, q.velocity.col(a).norm());
+    ASSERT_TRUE(s.domain.contains(q.position.col(a)));
+  }
+  RecordProperty("spurious_speed", testing::scientific(worst_speed / std::sqrt(g * H)));
+  EXPECT_LT(smallest_ratio, 0.5);  // the wave limit, not the body force, set dt
+  // The plain projection's tank is not still (about 0.08 sqrt(g H), the incremental scheme of the
+  // test above is): this bounds the sloshing, far below the 20 m/s of the unlimited run.
+  EXPECT_LE(worst_speed, 0.1 * std::sqrt(g * H));
+}
+
 TEST(HydrostaticTank, StaysAtRest3D) { check_tank<3>("hydrostatic_tank_3d.json"); }
 
 }  // namespace
