@@ -9,40 +9,12 @@ namespace fibresph {
 
 namespace {
 
-template <int D>
-struct CellGrid {
-  Vec<D> origin;
-  Vec<D> cell_size = Vec<D>::Ones();
-  std::array<int, D> dims{};
-  std::array<bool, D> periodic{};
-  std::vector<int> cell_start;  // size cells + 1
-  std::vector<int> sorted;      // particle indices ordered by cell
-  VecArray<D> sorted_position;  // their positions in the same order: a cell's candidates sit together in memory
 
-  long cell_count() const {
-    long n = 1;
-    for (int k = 0; k < D; ++k) n *= dims[k];
-    return n;
-  }
-  std::array<int, D> coords(const Vec<D>& x) const {
-    std::array<int, D> c{};
-    for (int k = 0; k < D; ++k) {
-      int ck = static_cast<int>(std::floor((x[k] - origin[k]) / cell_size[k]));
-      if (periodic[k]) ck = ((ck % dims[k]) + dims[k]) % dims[k];
-      c[k] = std::clamp(ck, 0, dims[k] - 1);
-    }
-    return c;
-  }
-  long linear(const std::array<int, D>& c) const {
-    long id = 0;
-    for (int k = D - 1; k >= 0; --k) id = id * dims[k] + c[k];
-    return id;
-  }
-};
-
+// Fills grid (and its scratch cell_of / fill) for this step's positions; the arrays keep their
+// storage from step to step, so a run of constant particle count allocates nothing here.
 template <int D>
-CellGrid<D> make_grid(const ParticleSet<D>& particles, const Domain<D>& domain, double support) {
-  CellGrid<D> grid;
+void make_grid(const ParticleSet<D>& particles, const Domain<D>& domain, double support, CellGrid<D>& grid,
+               std::vector<long>& cell_of, std::vector<int>& fill) {
   grid.periodic = domain.periodic;
   const int n = particles.size();
   Vec<D> lo = domain.lower, hi = domain.upper;
@@ -74,7 +46,7 @@ CellGrid<D> make_grid(const ParticleSet<D>& particles, const Domain<D>& domain, 
   }
   if (cells > 4.0e8) throw std::runtime_error("neighbour search: particles spread over too many cells");
   const long ncell = grid.cell_count();
-  std::vector<long> cell_of(n);
+  cell_of.resize(n);
   grid.cell_start.assign(ncell + 1, 0);
   for (int i = 0; i < n; ++i) {
     cell_of[i] = grid.linear(grid.coords(particles.position.col(i)));
@@ -82,11 +54,10 @@ CellGrid<D> make_grid(const ParticleSet<D>& particles, const Domain<D>& domain, 
   }
   for (long c = 0; c < ncell; ++c) grid.cell_start[c + 1] += grid.cell_start[c];
   grid.sorted.resize(n);
-  std::vector<int> fill(grid.cell_start.begin(), grid.cell_start.end() - 1);
+  fill.assign(grid.cell_start.begin(), grid.cell_start.end() - 1);
   for (int i = 0; i < n; ++i) grid.sorted[fill[cell_of[i]]++] = i;
   grid.sorted_position.resize(D, n);
   for (int s = 0; s < n; ++s) grid.sorted_position.col(s) = particles.position.col(grid.sorted[s]);
-  return grid;
 }
 
 // Calls visit(b, x_b) for every particle in the 3^D cells around x (each cell once, also when a periodic
@@ -130,10 +101,12 @@ void NeighbourList<D>::build(const ParticleSet<D>& particles, const Domain<D>& d
                              const Kernel<D>& kernel) {
   const double support = kernel.support();
   const double support2 = support * support;
-  const auto grid = make_grid(particles, domain, support);
+  make_grid(particles, domain, support, grid_, cell_of_, fill_);
+  const auto& grid = grid_;
   const int rows = particles.fluid_count;
 
-  std::vector<int> count(rows, 0);
+  auto& count = count_;
+  count.assign(rows, 0);
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < rows; ++a) {
     const Vec<D> xa = particles.position.col(a);

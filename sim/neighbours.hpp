@@ -2,6 +2,9 @@
 // Neighbour pairs from a uniform grid of cells one kernel support wide, rebuilt once per step and
 // shared by every sweep of that step. Only fluid particles own rows: boundary particles enter the
 // sums as neighbours, never as the particle being updated.
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <vector>
 
 #include "sim/domain.hpp"
@@ -9,6 +12,38 @@
 #include "sim/particles.hpp"
 
 namespace fibresph {
+
+// Particles sorted into cells one support wide (sim/neighbours.cpp builds it).
+template <int D>
+struct CellGrid {
+  Vec<D> origin;
+  Vec<D> cell_size = Vec<D>::Ones();
+  std::array<int, D> dims{};
+  std::array<bool, D> periodic{};
+  std::vector<int> cell_start;  // size cells + 1
+  std::vector<int> sorted;      // particle indices ordered by cell
+  VecArray<D> sorted_position;  // their positions in the same order: a cell's candidates sit together in memory
+
+  long cell_count() const {
+    long n = 1;
+    for (int k = 0; k < D; ++k) n *= dims[k];
+    return n;
+  }
+  std::array<int, D> coords(const Vec<D>& x) const {
+    std::array<int, D> c{};
+    for (int k = 0; k < D; ++k) {
+      int ck = static_cast<int>(std::floor((x[k] - origin[k]) / cell_size[k]));
+      if (periodic[k]) ck = ((ck % dims[k]) + dims[k]) % dims[k];
+      c[k] = std::clamp(ck, 0, dims[k] - 1);
+    }
+    return c;
+  }
+  long linear(const std::array<int, D>& c) const {
+    long id = 0;
+    for (int k = D - 1; k >= 0; --k) id = id * dims[k] + c[k];
+    return id;
+  }
+};
 
 template <int D>
 class NeighbourList {
@@ -36,6 +71,10 @@ class NeighbourList {
   std::vector<int> index_;
   VecArray<D> r_;
   std::vector<double> distance_, w_, f_;
+  // Kept between builds so that the search allocates nothing once the particle count is steady.
+  CellGrid<D> grid_;
+  std::vector<long> cell_of_;
+  std::vector<int> fill_, count_;
 };
 
 }  // namespace fibresph
