@@ -159,6 +159,19 @@ double reference_level(const Options& options, const std::vector<double>& levels
   return options.reference_r0 > 0.0 ? options.reference_r0 : *std::min_element(levels.begin(), levels.end()) / 2;
 }
 
+// The row of a case's reference run, before it is measured.
+Measurement reference_row(const std::string& case_name, const std::string& error_name,
+                          const std::string& error2_name, double reference_r0) {
+  Measurement row;
+  row.case_name = case_name;
+  row.variant = "reference";
+  row.error_name = error_name;
+  row.error2_name = error2_name;
+  row.level = r0_text(reference_r0);
+  row.reference = true;
+  return row;
+}
+
 long explicit_steps(const Options& options, long fallback) {
   return options.explicit_steps > 0 ? options.explicit_steps : options.smallest ? fallback / 10 : fallback;
 }
@@ -381,13 +394,7 @@ std::vector<Measurement> casting(const Options& options) {
       // A short time.end: the scene check refuses an explicit run of more than 1e9 steps.
       {"explicit", {"viscosity.scheme=explicit", "time.end=1e-4"}, true}};
   const int threads = *std::max_element(options.threads.begin(), options.threads.end());
-  Measurement ref_row;
-  ref_row.case_name = "casting";
-  ref_row.variant = "reference";
-  ref_row.error_name = "fill fraction vs t";
-  ref_row.error2_name = "<|e_x|> at the end";
-  ref_row.level = r0_text(reference_r0);
-  ref_row.reference = true;
+  Measurement ref_row = reference_row("casting", "fill fraction vs t", "<|e_x|> at the end", reference_r0);
   Meter ref_meter(threads);
   const CastingHistory ref = cast({"resolution.r0=" + std::to_string(reference_r0)}, ref_meter, ref_row);
   ref_row.note = "default settings";
@@ -455,13 +462,7 @@ std::vector<Measurement> peer_dam_break(const Options& options) {
   const auto levels = r0_levels(options, {0.0474, 0.0237, 0.0106}, {0.0948});
   const double reference_r0 = reference_level(options, levels);
   const int threads = *std::max_element(options.threads.begin(), options.threads.end());
-  Measurement ref_row;
-  ref_row.case_name = "peer_dam_break";
-  ref_row.variant = "reference";
-  ref_row.error_name = "front arrival at the far wall";
-  ref_row.error2_name = "run-up at 1 s";
-  ref_row.level = r0_text(reference_r0);
-  ref_row.reference = true;
+  Measurement ref_row = reference_row("peer_dam_break", "front arrival at the far wall", "run-up at 1 s", reference_r0);
   Meter ref_meter(threads);
   const PeerResult ref = peer_run({"pressure.solver=amg_pcg"}, reference_r0, ref_meter, ref_row);
   ref_row.note = "default settings with amg_pcg";
