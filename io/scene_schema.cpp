@@ -168,7 +168,7 @@ std::vector<KeySpec> build() {
       positive("time.alpha1", 0.1, "-", "CFL coefficient of paper eq. 12: dt <= alpha1 r0 / V_max.", 1.0),
       positive("time.alpha2", 0.1, "-", "Viscous coefficient of paper eq. 12: dt <= alpha2 r0^2 rho / mu (explicit viscosity).", 1.0),
       positive("time.force_coefficient", 0.1, "-", "Body-force limit dt <= c sqrt(h / |g|); bounds dt while the mix is nearly at rest (0.25 let a settled casting blow up).", 1.0),
-      positive("time.pressure_coefficient", 0.5, "-", "Pressure-wave limit dt <= c h / sqrt(2 p_max / rho) of the symmetric pressure gradient (pressure.gradient = symmetric, not incremental), whose pair forces act like a compressible fluid with that sound speed; its ratio to the other limits falls as r0 (without it the 1e6-particle dam break blew up).", 10.0),
+      positive("time.pressure_coefficient", 0.5, "-", "Pressure-wave limit dt <= c h / sqrt(2 p_max / rho) of the symmetric pressure gradient (pressure.gradient = symmetric, not incremental), whose pair forces act like a compressible fluid with that sound speed; it binds at fine r0, where it is smaller than the CFL and body-force limits (without it the 1e6-particle dam break blew up).", 10.0),
       number("time.rest_speed", 0.0, "m/s", "End of filling: the run stops before time.end once the mix's rms speed sqrt(2 E_k / M) has stayed below this for time.rest_duration (counted once every gate is open); 0 = run to time.end.", 0.0),
       positive("time.rest_duration", 0.2, "s", "How long the mix must stay below time.rest_speed."),
       number("time.dt", 0.0, "s", "Fixed time step; 0 = adaptive (eq. 12).", 0.0),

@@ -81,8 +81,14 @@ StepReport Stepper<D>::step(double max_dt) {
   // first solve, the hydrostatic head of the fluid's extent along gravity stands in for it.
   double max_pressure = n > 0 ? particles_.pressure.head(n).maxCoeff() : 0.0;
   if (max_pressure == 0.0 && n > 0 && settings_.gravity.norm() > 0.0) {
-    const Eigen::RowVectorXd depth = settings_.gravity.normalized().transpose() * particles_.position.leftCols(n);
-    max_pressure = settings_.density * settings_.gravity.norm() * (depth.maxCoeff() - depth.minCoeff());
+    const Vec<D> down = settings_.gravity.normalized();
+    double lowest = 1e300, highest = -1e300;
+    for (int a = 0; a < n; ++a) {
+      const double depth = down.dot(particles_.position.col(a));
+      lowest = std::min(lowest, depth);
+      highest = std::max(highest, depth);
+    }
+    max_pressure = settings_.density * settings_.gravity.norm() * (highest - lowest);
   }
   report.limits = time_step(settings_, max_speed, max_mu, max_pressure);
   const double dt = std::min(report.limits.dt, max_dt);
