@@ -192,8 +192,8 @@ std::vector<KeySpec> build() {
       integer("viscosity.max_iterations", 1000, 1, 1000000, "Iteration limit of a Krylov viscous solve."),
       integer("viscosity.picard_iterations", 5, 1, 100, "Most Picard sweeps on mu(u*) per step (non-Newtonian scenes only); 1 = viscosity lagged from the last step, which can lock a spurious plug onto a wall when dt is far above the viscous time r0^2 rho / eta."),
       positive("viscosity.picard_tolerance", 1e-3, "-", "Relative change of u* that ends the Picard sweeps."),
-      choice("viscosity.pair_mean", "pair_strain", {"pair_strain", "harmonic", "arithmetic", "midpoint"},
-             "Viscosity of a particle pair: harmonic or arithmetic mean, mu of the mean shear rate, or mu of the pair's own strain rate (face gradient)."),
+      choice("viscosity.pair_mean", "pair_strain", {"pair_strain", "pair_strain_geometric", "harmonic", "arithmetic", "midpoint"},
+             "Viscosity of a particle pair: mu of the pair's own strain rate (face gradient; pair_strain_geometric scales the face gradient's mean to the geometric mean of the two particles' shear rates, which puts a yield surface up to 1 r0 closer to the exact one at a slightly larger velocity error, docs/validation.md), the harmonic or arithmetic mean of the particle viscosities, or mu of their mean shear rate."),
 
       choice("pressure.solver", "cg_ichol", solvers, "Linear solver of the pressure Poisson equation."),
       positive("pressure.tolerance", 1e-8, "-", "Relative residual of the PPE solve.", 1e-2),

@@ -41,6 +41,7 @@ PairMean pair_mean_from_name(const std::string& name) {
   if (name == "harmonic") return PairMean::harmonic;
   if (name == "midpoint") return PairMean::midpoint;
   if (name == "pair_strain") return PairMean::pair_strain;
+  if (name == "pair_strain_geometric") return PairMean::pair_strain_geometric;
   throw std::invalid_argument("unknown pair mean '" + name + "'");
 }
 PressureGradient pressure_gradient_from_name(const std::string& name) {
@@ -58,6 +59,7 @@ const char* to_string(PairMean mean) {
     case PairMean::harmonic: return "harmonic";
     case PairMean::midpoint: return "midpoint";
     case PairMean::pair_strain: return "pair_strain";
+    case PairMean::pair_strain_geometric: return "pair_strain_geometric";
   }
   return "unknown";
 }

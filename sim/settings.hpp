@@ -25,7 +25,7 @@ const char* to_string(ViscosityScheme scheme);
 
 // How the viscosity of a particle pair is averaged in the viscous operator (VALIDATION.md 6).
 // midpoint: mu of the mean shear rate of the pair (the face value of a finite-volume flux).
-enum class PairMean { arithmetic, harmonic, midpoint, pair_strain };
+enum class PairMean { arithmetic, harmonic, midpoint, pair_strain, pair_strain_geometric };
 PairMean pair_mean_from_name(const std::string& name);
 const char* to_string(PairMean mean);
 

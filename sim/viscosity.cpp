@@ -26,15 +26,28 @@ double ViscousPredictor<D>::pair_coefficient(const ParticleSet<D>& particles,
       case PairMean::midpoint:
         two_mu = 2.0 * settings_.rheology.effective_viscosity(0.5 * (particles.shear_rate[a] + particles.shear_rate[b]));
         break;
-      case PairMean::pair_strain: {
+      case PairMean::pair_strain:
+      case PairMean::pair_strain_geometric: {
         // Face gradient as in finite volumes: the mean of the two particle gradients with its
         // component along the pair replaced by the pair's own velocity difference. The pair then
         // sees its own strain, so a plug keeps its high viscosity right up to the yield surface
         // instead of inheriting the kernel-smoothed shear rate of sheared neighbours.
+        // The geometric variant: near a yield surface the strain rate has a kink, and the kernel
+        // gradient of a plug particle within 2h of it is smeared (up to 20 times its own shear
+        // rate), which the plain mean hands on to the pair's transverse part, so the plug's last
+        // rows carry too little stress and shear. Scaling the mean (never up) to the geometric
+        // mean of the two shear rates lets the less strained particle dominate across a kink; it
+        // biases the smooth sheared zone slightly (docs/validation.md). A switch to the smaller
+        // gradient (a slope limiter) was sharper still but made the yield front sticky, with a
+        // second steady state reached from rest.
         const auto& u = *strain_velocity_;
         const auto& g = *strain_gradient_;
         const Vec<D> r = neighbours.r(p);
-        const Mat<D> mean = 0.5 * (g[a] + g[b]);
+        Mat<D> mean = 0.5 * (g[a] + g[b]);
+        if (settings_.pair_mean == PairMean::pair_strain_geometric) {
+          const double rate = shear_rate(mean);
+          if (rate > 0.0) mean *= std::min(1.0, std::sqrt(shear_rate(g[a]) * shear_rate(g[b])) / rate);
+        }
         const Vec<D> du = u.col(a) - u.col(b);
         const Mat<D> face = mean + (du - mean * r) * r.transpose() / r.squaredNorm();
         two_mu = 2.0 * settings_.rheology.effective_viscosity(shear_rate(face));

@@ -6,6 +6,7 @@
 // surface there is (p - x_b).n_b - d_b. Built once, and again when a gate opens.
 #include <array>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 #include <vector>
 
@@ -33,7 +34,8 @@ class WallLayerGrid {
   bool lowest(const ParticleSet<D>& particles, const Domain<D>& domain, Vec<D> p, double& height, Vec<D>& normal) const {
     domain.wrap(p);
     const auto base = cell_of(p);
-    bool found = false;
+    double best = std::numeric_limits<double>::infinity();
+    Vec<D> best_normal = Vec<D>::Zero();
     for (int c = 0; c < (D == 2 ? 9 : 27); ++c) {
       std::array<long long, D> cell = base;
       for (int d = 0, rest = c; d < D; ++d, rest /= 3) cell[d] += rest % 3 - 1;
@@ -44,13 +46,15 @@ class WallLayerGrid {
         const Vec<D> r = domain.displacement(p, particles.position.col(particles.fluid_count + b));
         if ((r - r.dot(n) * n).norm() > patch_radius(r0_)) continue;
         const double h = r.dot(n) - particles.wall_depth[b];
-        if (std::abs(h) > 2.0 * r0_ || (found && h >= height)) continue;
-        found = true;
-        height = h;
-        normal = n;
+        if (std::abs(h) > 2.0 * r0_ || h >= best) continue;
+        best = h;
+        best_normal = n;
       }
     }
-    return found;
+    if (best == std::numeric_limits<double>::infinity()) return false;
+    height = best;
+    normal = best_normal;
+    return true;
   }
 
  private:

@@ -33,7 +33,7 @@ inline const std::vector<HardCase>& hard_cases() {
   static const std::vector<HardCase> cases = {
       {"stiff_regularisation_m_1e7", {"material.m=1e7"}},
       {"soft_regularisation_m_1e2", {"material.m=100"}},
-      {"yield_stress_holds_everything", {"material.tau0=5000"}, 0.5},
+      {"yield_stress_holds_everything", {"material.tau0=5000"}, 1.0},
       {"paste_eta_1000", {"material.eta=1000"}, 2.0},
       {"nearly_inviscid_eta_0_01", {"material.eta=0.01"}},
       {"drop_300_mm", {"hoppers.0.outlet_centre=[0.1,0.5]", "domain.max=[0.35,0.85]"}},

@@ -160,14 +160,20 @@ TEST(Poiseuille, NewtonianStartUpFollowsTheSeries) {
 struct BinghamCase {
   double xi;
   int across;
-  friend void PrintTo(const BinghamCase& c, std::ostream* os) { *os << "xi " << c.xi << ", " << c.across << " across"; }
+  std::string pair_mean = "pair_strain";
+  double edge_guard = 3.0;  // [r0] the measured state, until VALIDATION.md's 1 r0 is reached
+  friend void PrintTo(const BinghamCase& c, std::ostream* os) {
+    *os << "xi " << c.xi << ", " << c.across << " across, " << c.pair_mean;
+  }
 };
 
 class BinghamPoiseuilleFlow : public ::testing::TestWithParam<BinghamCase> {};
 
 TEST_P(BinghamPoiseuilleFlow, MatchesTheRegularisedReference) {
   const auto c = GetParam();
-  auto sim = testing::make_simulation<2>("poiseuille_bingham_2d.json", channel(c.across, c.xi, tau0));
+  auto overrides = channel(c.across, c.xi, tau0);
+  overrides.push_back("viscosity.pair_mean=" + c.pair_mean);
+  auto sim = testing::make_simulation<2>("poiseuille_bingham_2d.json", overrides);
   sim->advance(1.0);
   const postproc::BinghamPoiseuille ref(tau0 / (c.xi * H), H, eta, tau0, m);
   const auto p = compare(sim->particles(), ref);
@@ -176,21 +182,25 @@ TEST_P(BinghamPoiseuilleFlow, MatchesTheRegularisedReference) {
   EXPECT_LE(p.l2, 0.02);
   EXPECT_LE(p.centre_error, 0.01);
   // VALIDATION.md asks for the plug edge within one r0. The solver is not there yet: the yield
-  // surface it produces lies 1.5 r0 (xi = 0.25) and 2.5 r0 (xi = 0.5) inside the
-  // exact one (the same estimator on the exact velocity field is 0.5 r0 off), so this guards the
-  // measured state at 3 r0 until the gap is closed.
+  // surface it produces lies 1.5 r0 (xi = 0.25) and 2.5 r0 (xi = 0.5) inside the exact one, 1.5 r0
+  // at xi = 0.5 with the geometric face mean (the same estimator on the exact velocity field is
+  // 0.5 r0 off), so this guards the measured state until the gap is closed.
   const double r0 = 2 * H / c.across;
   const double edge_error = std::abs(plug_half_width(sim->particles(), r0) - c.xi * H) / r0;
   RecordProperty("plug_edge_error_r0", testing::scientific(edge_error));
-  EXPECT_LE(edge_error, 3.0);
+  EXPECT_LE(edge_error, c.edge_guard);
 }
 
-// Both at 40 particles across, the resolution VALIDATION.md names. With the pair-strain viscosity
-// and Picard sweeps (the defaults) xi = 0.5 has its plug velocity 0.54 % off at n = 40 (the harmonic
-// mean of lagged particle viscosities: 2.0 %).
+// All at 40 particles across, the resolution VALIDATION.md names. With the pair-strain viscosity
+// and Picard sweeps (the defaults) xi = 0.5 has its plug velocity 0.58 % off at n = 40 (the harmonic
+// mean of lagged particle viscosities: 2.0 %); the geometric face mean -0.52 %, its edge 1 r0 closer.
 INSTANTIATE_TEST_SUITE_P(Plug, BinghamPoiseuilleFlow,
-                         ::testing::Values(BinghamCase{0.25, 40}, BinghamCase{0.5, 40}),
-                         [](const auto& info) { return "xi" + std::to_string(static_cast<int>(info.param.xi * 100)); });
+                         ::testing::Values(BinghamCase{0.25, 40}, BinghamCase{0.5, 40},
+                                           BinghamCase{0.5, 40, "pair_strain_geometric", 2.0}),
+                         [](const auto& info) {
+                           return "xi" + std::to_string(static_cast<int>(info.param.xi * 100)) +
+                                  (info.param.pair_mean == "pair_strain" ? "" : "_" + info.param.pair_mean);
+                         });
 
 }  // namespace
 }  // namespace fibresph
