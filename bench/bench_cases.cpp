@@ -192,6 +192,7 @@ std::vector<Measurement> poiseuille(const Options& options) {
   const std::vector<int> levels = options.smallest ? std::vector<int>{20} : std::vector<int>{20, 40, 80};
   const std::vector<Variant> variants = {
       {"implicit", {"viscosity.scheme=implicit"}},
+      {"implicit_geometric", {"viscosity.scheme=implicit", "viscosity.pair_mean=pair_strain_geometric"}},
       {"implicit_amg", {"viscosity.scheme=implicit", "pressure.solver=amg_pcg", "viscosity.solver=amg_pcg"}},
       {"implicit_cholmod", {"viscosity.scheme=implicit", "pressure.solver=cholmod", "viscosity.solver=cholmod"}},
       {"explicit", {"viscosity.scheme=explicit"}, true}};
