@@ -33,13 +33,13 @@ double ViscousPredictor<D>::pair_coefficient(const ParticleSet<D>& particles,
         // sees its own strain, so a plug keeps its high viscosity right up to the yield surface
         // instead of inheriting the kernel-smoothed shear rate of sheared neighbours.
         // The geometric variant: near a yield surface the strain rate has a kink, and the kernel
-        // gradient of a plug particle within 2h of it is smeared (up to 20 times its own shear
-        // rate), which the plain mean hands on to the pair's transverse part, so the plug's last
-        // rows carry too little stress and shear. Scaling the mean (never up) to the geometric
-        // mean of the two shear rates lets the less strained particle dominate across a kink; it
-        // biases the smooth sheared zone slightly (docs/validation.md). A switch to the smaller
-        // gradient (a slope limiter) was sharper still but made the yield front sticky, with a
-        // second steady state reached from rest.
+        // gradient of a plug particle within 2h of it is smeared (13 times its own shear rate at
+        // 0.5 r0 inside, on the exact field), which the plain mean hands on to the pair's
+        // transverse part, so the plug's last rows carry too little stress and shear. Scaling
+        // the mean (never up) to the geometric mean of the two shear rates lets the less strained
+        // particle dominate across a kink; it biases the smooth sheared zone slightly
+        // (docs/validation.md). A switch to the smaller gradient (a slope limiter) was sharper
+        // still but made the yield front sticky, with a second steady state reached from rest.
         const auto& u = *strain_velocity_;
         const auto& g = *strain_gradient_;
         const Vec<D> r = neighbours.r(p);

@@ -192,7 +192,7 @@ TEST_P(BinghamPoiseuilleFlow, MatchesTheRegularisedReference) {
 }
 
 // All at 40 particles across, the resolution VALIDATION.md names. With the pair-strain viscosity
-// and Picard sweeps (the defaults) xi = 0.5 has its plug velocity 0.58 % off at n = 40 (the harmonic
+// and Picard sweeps (the defaults) xi = 0.5 has its plug velocity 0.57 % off at n = 40 (the harmonic
 // mean of lagged particle viscosities: 2.0 %); the geometric face mean -0.52 %, its edge 1 r0 closer.
 INSTANTIATE_TEST_SUITE_P(Plug, BinghamPoiseuilleFlow,
                          ::testing::Values(BinghamCase{0.25, 40}, BinghamCase{0.5, 40},
