@@ -161,7 +161,7 @@ std::string markdown(const Case& c, const std::vector<Measurement>& rows, const 
   // Thread speed-up: the same variant and level at the fewest and the most threads.
   std::map<std::pair<std::string, std::string>, std::map<int, double>> walls;
   for (const Measurement* m : mine)
-    if (!m->reference) walls[{m->variant, m->level}][m->threads] = m->wall_seconds;
+    if (!m->reference && m->wall_seconds > 0.0) walls[{m->variant, m->level}][m->threads] = m->wall_seconds;  // failed runs have none
   std::ostringstream speedups;
   for (const auto& [key, by_threads] : walls)
     if (by_threads.size() > 1)

@@ -37,7 +37,9 @@ void write_plot(const std::filesystem::path& png, const PlotSpec& plot) {
   if (plot.log_y) chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
   chart->SetShowLegend(plot.curves.size() > 1);
   // Colour-blind-safe line colours (Okabe & Ito).
+  // Okabe-Ito colours; from the seventh curve on they repeat with dashed lines.
   const unsigned char colours[][3] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115}, {204, 121, 167}, {230, 159, 0}, {86, 180, 233}};
+  constexpr std::size_t colour_count = sizeof(colours) / sizeof(colours[0]);
   std::vector<vtkSmartPointer<vtkTable>> tables;
   for (std::size_t c = 0; c < plot.curves.size(); ++c) {
     const auto& curve = plot.curves[c];
@@ -58,9 +60,10 @@ void write_plot(const std::filesystem::path& png, const PlotSpec& plot) {
     tables.push_back(table);
     vtkPlot* line = chart->AddPlot(x->GetNumberOfTuples() > 1 ? vtkChart::LINE : vtkChart::POINTS);
     line->SetInputData(table, 0, 1);
-    const auto* rgb = colours[c % 6];
+    const auto* rgb = colours[c % colour_count];
     line->SetColor(rgb[0], rgb[1], rgb[2], 255);
     line->SetWidth(2.5);
+    if ((c / colour_count) % 2 == 1) line->GetPen()->SetLineType(vtkPen::DASH_LINE);
   }
   save_window_png(view->GetRenderWindow(), png);
 }
