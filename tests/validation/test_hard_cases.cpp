@@ -63,8 +63,9 @@ TEST_P(HardCases, RunToTheEndWithoutTrippingAGuard) {
     // tau0 = 5000 Pa holds the whole hopper: no mix reaches the mould. The mix is at rest by the
     // paper scenes' own criterion (rms speed below 1 cm/s) once the release has settled, but not
     // still: particles next to the sloping hopper walls creep along them at up to 2 cm/s (rms
-    // 1.1 cm/s at 0.5 s, 0.77-0.89 cm/s from 0.8 to 1 s; 5.4 mm/s at 0.45 s with dt capped at
-    // 1e-3 s instead of 3.6e-3 s: a splitting error of order g dt), the spurious wall creep that
+    // 1.1 cm/s at 0.44 s, 0.77-0.94 cm/s from 0.8 to 1 s; 5.5 mm/s at 0.44 s with dt capped at
+    // 1e-3 s instead of 3.6e-3 s: a splitting error of order g dt. At 0.5 s it passed only on
+    // the short step that lands on the frame time), the spurious wall creep that
     // also keeps the settled casting heaps from coming to rest (an open defect,
     // docs/validation.md). Regularised Bingham creep would be about 1e-6 m/s here.
     EXPECT_EQ(metrics.sample(sim.particles()).mould_fill_fraction, 0.0);
