@@ -36,8 +36,7 @@ void write_plot(const std::filesystem::path& png, const PlotSpec& plot) {
   if (plot.log_x) chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
   if (plot.log_y) chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
   chart->SetShowLegend(plot.curves.size() > 1);
-  // Colour-blind-safe line colours (Okabe & Ito).
-  // Okabe-Ito colours; from the seventh curve on they repeat with dashed lines.
+  // Colour-blind-safe line colours (Okabe & Ito); from the seventh curve on they repeat, dashed.
   const unsigned char colours[][3] = {{0, 114, 178}, {213, 94, 0}, {0, 158, 115}, {204, 121, 167}, {230, 159, 0}, {86, 180, 233}};
   constexpr std::size_t colour_count = sizeof(colours) / sizeof(colours[0]);
   std::vector<vtkSmartPointer<vtkTable>> tables;
