@@ -43,4 +43,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2)
 
+# The renderer holds one connection to the X server for as long as it renders (postproc/private_x_server).
+find_package(X11 REQUIRED)
+
 find_package(GTest REQUIRED)

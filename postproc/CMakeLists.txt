@@ -6,5 +6,5 @@ target_link_libraries(fibresph_postproc PUBLIC Eigen3::Eigen fibresph_geometry f
 
 # Pictures, plots and the HTML report: the only part of fibresph that renders (VTK through X).
 add_library(fibresph_render STATIC private_x_server.cpp window_png.cpp render.cpp plots.cpp report.cpp)
-target_link_libraries(fibresph_render PUBLIC fibresph_postproc PRIVATE ${VTK_LIBRARIES})
+target_link_libraries(fibresph_render PUBLIC fibresph_postproc PRIVATE ${VTK_LIBRARIES} X11::X11)
 vtk_module_autoinit(TARGETS fibresph_render MODULES ${VTK_LIBRARIES})

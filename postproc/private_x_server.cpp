@@ -3,8 +3,6 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <sys/socket.h>
-#include <sys/un.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,6 +10,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+
+#include <X11/Xlib.h>
 
 namespace fibresph::postproc {
 
@@ -30,19 +30,17 @@ std::string find_in_path(const std::string& program) {
   }
   return {};
 }
-// Whether the server of display `number` accepts a connection on its local socket. VTK aborts the
-// whole process on a failed connection, so this is checked before any window is made.
-bool accepts_connections(const std::string& number) {
-  sockaddr_un address{};
-  address.sun_family = AF_UNIX;
-  const std::string path = "/tmp/.X11-unix/X" + number;
-  if (path.size() >= sizeof address.sun_path) return false;
-  std::strcpy(address.sun_path, path.c_str());
-  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
-  if (fd < 0) return false;
-  const bool ok = ::connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) == 0;
-  ::close(fd);
-  return ok;
+// An X server resets when its last client disconnects (xvfb-run starts Xvfb without -noreset), and a
+// connection attempted during the reset is refused. VTK does not check: its interactor passes the
+// null display on to XSync and the process dies with SIGSEGV (4 of 100 runs of the rendering tests,
+// two at a time under one xvfb-run). So the connection is opened here, retried every 50 ms for up to `seconds`,
+// and then held, which keeps the server from resetting while this process renders.
+Display* open_connection(const std::string& display, double seconds) {
+  for (int tries = 0;; ++tries) {
+    if (Display* connection = XOpenDisplay(display.c_str())) return connection;
+    if (tries * 0.05 >= seconds) return nullptr;
+    ::usleep(50000);
+  }
 }
 }  // namespace
 
@@ -61,22 +59,12 @@ PrivateXServer::PrivateXServer() {
 void PrivateXServer::start() {
   const char* display = std::getenv("DISPLAY");
   if (display && *display) {
-    // VTK aborts the process when it cannot connect, so a local display (":N" or ":N.S") is
-    // checked first, for up to 5 s: under load an Xvfb shared by parallel tests has been seen
-    // not to answer (CI, "bad X server connection"). One that never answers is replaced by a
-    // private Xvfb.
+    // Under load an Xvfb shared by parallel tests has been seen not to answer for a while (CI, "bad X
+    // server connection"): up to 5 s are given, then a private Xvfb replaces it.
     const std::string value = display;
-    if (value[0] != ':') {
+    if ((connection_ = open_connection(value, 5.0))) {
       display_ = value;
       return;
-    }
-    const std::string number = value.substr(1, value.find('.') == std::string::npos ? std::string::npos : value.find('.') - 1);
-    for (int tries = 0; tries < 50; ++tries) {
-      if (accepts_connections(number)) {
-        display_ = value;
-        return;
-      }
-      ::usleep(100000);
     }
     std::fprintf(stderr, "fibresph: warning: the X server of DISPLAY=%s does not accept connections; starting a private Xvfb\n",
                  value.c_str());
@@ -101,7 +89,7 @@ void PrivateXServer::start() {
       ::dup2(null, STDERR_FILENO);
     }
     const std::string fd = std::to_string(pipe_fds[1]);
-    ::execl(xvfb.c_str(), "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1920x1080x24", "-nolisten", "tcp",
+    ::execl(xvfb.c_str(), "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1920x1080x24", "-nolisten", "tcp", "-noreset",
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
@@ -126,12 +114,7 @@ void PrivateXServer::start() {
     pid_ = -1;
     throw DisplayError("no DISPLAY is set and the private Xvfb (" + xvfb + ") did not start; try 'xvfb-run -a fibresph ...'");
   }
-  bool ready = false;
-  for (int tries = 0; tries < 150 && !ready; ++tries) {  // up to 15 s
-    ready = accepts_connections(number);
-    if (!ready) ::usleep(100000);
-  }
-  if (!ready) {
+  if (!(connection_ = open_connection(":" + number, 15.0))) {
     ::kill(pid_, SIGTERM);
     ::waitpid(pid_, nullptr, 0);
     pid_ = -1;
@@ -143,6 +126,7 @@ void PrivateXServer::start() {
 }
 
 PrivateXServer::~PrivateXServer() {
+  if (connection_) XCloseDisplay(connection_);
   if (pid_ <= 0) return;
   ::kill(pid_, SIGTERM);
   ::waitpid(pid_, nullptr, 0);

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libsuitesparse-dev libcgal-dev libgmp-dev libmpfr-dev
   libvtk9-dev libgtest-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libhypre-dev
-  xvfb xauth libgl1-mesa-dri
+  libx11-dev xvfb xauth libgl1-mesa-dri
 )
 
 missing=()
