@@ -75,6 +75,76 @@ void write_csv(const std::filesystem::path& path, const std::vector<Measurement>
   io::write_text_atomically(path, out.str());
 }
 
+namespace {
+
+// A case that measures cost only (the scaling sweep) has no error to plot against wall time.
+bool cost_only(const std::string& case_name, const std::vector<Measurement>& rows) {
+  return std::none_of(rows.begin(), rows.end(),
+                      [&](const Measurement& m) { return m.case_name == case_name && m.error > 0.0; });
+}
+
+std::string curve_label(const Measurement& m) { return m.variant + " (" + std::to_string(m.threads) + " thr)"; }
+
+// Error against wall time, one curve per variant and thread count (the reference run left out).
+postproc::PlotSpec error_plot(const std::string& name, const std::vector<Measurement>& rows) {
+  postproc::PlotSpec plot;
+  std::string measure;
+  std::map<std::string, std::size_t> curve_of;
+  for (const auto& m : rows) {
+    if (m.case_name != name || m.reference || !(m.error > 0.0)) continue;
+    const std::string label = curve_label(m);
+    if (!curve_of.count(label)) {
+      curve_of[label] = plot.curves.size();
+      plot.curves.push_back({label, {}, {}});
+      measure = m.error_name;
+    }
+    auto& curve = plot.curves[curve_of[label]];
+    curve.x.push_back(m.wall_seconds);
+    curve.y.push_back(m.error);
+  }
+  plot.title = name + ": error against wall time";
+  plot.x_title = "wall time [s]";
+  plot.y_title = "error: " + measure;
+  plot.log_x = plot.log_y = true;
+  return plot;
+}
+
+// Wall time per step against particles, one curve per variant and thread count, with N^1 and
+// N^1.1 dashed through the cheapest run at the fewest particles: issue 6's target is a slope of at
+// most 1.1.
+postproc::PlotSpec cost_plot(const std::string& name, const std::vector<Measurement>& rows) {
+  postproc::PlotSpec plot;
+  std::map<std::string, std::size_t> curve_of;
+  double smallest = 0.0, largest = 0.0, cost_at_smallest = 0.0;
+  for (const auto& m : rows) {
+    if (m.case_name != name || !(m.wall_seconds > 0.0) || m.steps <= 0 || m.particles <= 0) continue;
+    const std::string label = curve_label(m);
+    if (!curve_of.count(label)) {
+      curve_of[label] = plot.curves.size();
+      plot.curves.push_back({label, {}, {}});
+    }
+    const double cost = m.wall_seconds / m.steps;
+    plot.curves[curve_of[label]].x.push_back(m.particles);
+    plot.curves[curve_of[label]].y.push_back(cost);
+    if (smallest == 0.0 || m.particles < smallest || (m.particles == smallest && cost < cost_at_smallest)) {
+      smallest = m.particles;
+      cost_at_smallest = cost;
+    }
+    largest = std::max(largest, double(m.particles));
+  }
+  if (largest > smallest)
+    for (const double p : {1.0, 1.1})
+      plot.curves.push_back({p == 1.0 ? "N^1" : "N^1.1", {smallest, largest},
+                             {cost_at_smallest, cost_at_smallest * std::pow(largest / smallest, p)}, true});
+  plot.title = name + ": wall time per step against particles";
+  plot.x_title = "particles";
+  plot.y_title = "wall time per step [s]";
+  plot.log_x = plot.log_y = true;
+  return plot;
+}
+
+}  // namespace
+
 std::map<std::string, std::filesystem::path> write_plots(const std::filesystem::path& prefix,
                                                          const std::vector<Measurement>& rows) {
   std::map<std::string, std::filesystem::path> files;
@@ -83,26 +153,8 @@ std::map<std::string, std::filesystem::path> write_plots(const std::filesystem::
     if (std::find(case_names.begin(), case_names.end(), m.case_name) == case_names.end())
       case_names.push_back(m.case_name);
   for (const auto& name : case_names) {
-    postproc::PlotSpec plot;
-    std::string measure;
-    std::map<std::string, std::size_t> curve_of;
-    for (const auto& m : rows) {
-      if (m.case_name != name || m.reference || !(m.error > 0.0)) continue;
-      const std::string label = m.variant + " (" + std::to_string(m.threads) + " thr)";
-      if (!curve_of.count(label)) {
-        curve_of[label] = plot.curves.size();
-        plot.curves.push_back({label, {}, {}});
-        measure = m.error_name;
-      }
-      auto& curve = plot.curves[curve_of[label]];
-      curve.x.push_back(m.wall_seconds);
-      curve.y.push_back(m.error);
-    }
+    const postproc::PlotSpec plot = cost_only(name, rows) ? cost_plot(name, rows) : error_plot(name, rows);
     if (plot.curves.empty()) continue;
-    plot.title = name + ": error against wall time";
-    plot.x_title = "wall time [s]";
-    plot.y_title = "error: " + measure;
-    plot.log_x = plot.log_y = true;
     const std::filesystem::path png = prefix.string() + name + ".png";
     postproc::write_plot(png, plot);
     files[name] = png;
@@ -184,7 +236,8 @@ std::string markdown(const Case& c, const std::vector<Measurement>& rows, const 
     md << "\n";
   }
   if (const auto png = plots.find(c.name); png != plots.end())
-    md << "\n![" << c.name << ": error against wall time]("
+    md << "\n![" << c.name << (cost_only(c.name, rows) ? ": wall time per step against particles" : ": error against wall time")
+       << "]("
        << std::filesystem::relative(std::filesystem::absolute(png->second), markdown_folder).string() << ")\n";
   return md.str();
 }

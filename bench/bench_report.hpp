@@ -1,6 +1,7 @@
 #pragma once
 // The suite's outputs: a line per run on the terminal, one CSV of every run, a PNG per case of error
-// against wall time (one curve per variant and thread count), and the measured tables as Markdown
+// against wall time (one curve per variant and thread count; cost per step against particles for a
+// case without an error measure, the scaling sweep), and the measured tables as Markdown
 // with the machine and the commit, spliced into docs/benchmarks.md between two marker lines.
 #include <filesystem>
 #include <map>
@@ -17,7 +18,7 @@ void print_row(const Measurement& m);
 
 void write_csv(const std::filesystem::path& path, const std::vector<Measurement>& rows);
 
-// One PNG per case that has an error measure, named <prefix><case>.png; returns them by case.
+// One PNG per case (error against wall time, or cost per step against N), named <prefix><case>.png; returns them by case.
 std::map<std::string, std::filesystem::path> write_plots(const std::filesystem::path& prefix,
                                                          const std::vector<Measurement>& rows);
 

@@ -62,7 +62,7 @@ void write_plot(const std::filesystem::path& png, const PlotSpec& plot) {
     const auto* rgb = colours[c % colour_count];
     line->SetColor(rgb[0], rgb[1], rgb[2], 255);
     line->SetWidth(2.5);
-    if ((c / colour_count) % 2 == 1) line->GetPen()->SetLineType(vtkPen::DASH_LINE);
+    if (curve.dashed || (c / colour_count) % 2 == 1) line->GetPen()->SetLineType(vtkPen::DASH_LINE);
   }
   save_window_png(view->GetRenderWindow(), png);
 }

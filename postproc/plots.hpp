@@ -11,6 +11,7 @@ namespace fibresph::postproc {
 struct Curve {
   std::string name;
   std::vector<double> x, y;  // points with a NaN are left out
+  bool dashed = false;        // a guide line rather than data
 };
 
 struct PlotSpec {

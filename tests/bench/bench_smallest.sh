@@ -9,7 +9,7 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 printf '# Prose before\n\n<!-- fibresph-bench: hydrostatic begin -->\nold table\n<!-- fibresph-bench: hydrostatic end -->\n\nProse after\n' \
   > "$dir/bench.md"
-"$bench" --smallest --cases poiseuille,hydrostatic --variants implicit,explicit,default,cholmod --threads 1 \
+"$bench" --smallest --cases poiseuille,hydrostatic,scaling --variants implicit,explicit,default,cholmod --threads 1 \
   --explicit-steps 20 --csv "$dir/bench.csv" --plots "$dir/plot-" --markdown "$dir/bench.md"
 header=$(head -1 "$dir/bench.csv")
 for column in case dimension particles steps mean_dt wall_seconds particle_steps_per_second ppe_iterations_per_step \
@@ -18,14 +18,18 @@ for column in case dimension particles steps mean_dt wall_seconds particle_steps
 done
 rows=$(($(wc -l < "$dir/bench.csv") - 1))
 echo "rows: $rows"
-[[ $rows -eq 4 ]]  # poiseuille implicit + explicit, hydrostatic default + cholmod, at 20 across / 16 deep
+# poiseuille implicit + explicit, hydrostatic default + cholmod, at 20 across / 16 deep; scaling
+# default at 3969 and 15876 particles
+[[ $rows -eq 6 ]]
 # The explicit row says it was extrapolated (column 20), the implicit one not; both have an error.
 awk -F, '$1 == "poiseuille" { if (($3 == "explicit") != ($20 == 1) || $17 !~ /^[0-9.e-]+$/) exit 1 }' "$dir/bench.csv"
-for png in "$dir/plot-poiseuille.png" "$dir/plot-hydrostatic.png"; do
+for png in "$dir/plot-poiseuille.png" "$dir/plot-hydrostatic.png" "$dir/plot-scaling.png"; do
   [[ $(stat -c %s "$png") -gt 5000 ]] || { echo "$png missing or blank"; exit 1; }
 done
 grep -q '^# Prose before' "$dir/bench.md" && grep -q '^Prose after' "$dir/bench.md"
 ! grep -q '^old table' "$dir/bench.md"
 grep -q '^### hydrostatic' "$dir/bench.md" && grep -q '^### poiseuille' "$dir/bench.md"
+grep -q '^!\[scaling: wall time per step against particles\](plot-scaling.png)' "$dir/bench.md"
+grep -q '^Exponent p of cost per step' "$dir/bench.md"
 [[ $(grep -c 'fibresph-bench: hydrostatic begin' "$dir/bench.md") -eq 1 ]]
 echo "bench suite at its smallest: ok"
