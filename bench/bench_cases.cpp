@@ -499,18 +499,36 @@ std::vector<Measurement> scaling(const Options& options) {
   // Incomplete-Cholesky CG needs ever more iterations as N grows: not run at 1e6.
   const std::vector<Variant> variants = {{"default", {}, false, 0.0029}, {"amg_pcg", {"pressure.solver=amg_pcg"}}};
   return sweep("scaling", options, variants, levels, [&](const Variant& variant, double r0, int threads) {
-    auto sim = testing::make_simulation<2>("dam_break_peer_2d.json", joined({"resolution.r0=" + std::to_string(r0)}, variant.overrides));
-    omp_set_num_threads(threads);
-    for (int s = 0; s < 2; ++s) sim->step(1.0);  // warm-up: first allocations, the initial pressure
-    Measurement m;
-    m.case_name = "scaling";
-    m.level = r0_text(r0);
-    Meter meter(threads);
-    const double start = sim->time();
-    for (int s = 0; s < 5; ++s) meter.step(*sim, 1.0);
-    meter.finish(m, sim->particles().fluid_count, sim->time() - start);
-    m.error_name = "none (cost per step only)";
-    return m;
+    // Five steps of the small levels take a fraction of a second, too short to time once: each
+    // level is run again from a fresh start until its timed steps add up to 2 s (at most 9
+    // runs), and the run of median wall time is kept.
+    std::vector<Measurement> runs;
+    double timed = 0.0;
+    while (runs.empty() || (timed < 2.0 && runs.size() < 9)) {
+      auto sim = testing::make_simulation<2>("dam_break_peer_2d.json", joined({"resolution.r0=" + std::to_string(r0)}, variant.overrides));
+      omp_set_num_threads(threads);
+      for (int s = 0; s < 2; ++s) sim->step(1.0);  // warm-up: first allocations, the initial pressure
+      Measurement m;
+      m.case_name = "scaling";
+      m.level = r0_text(r0);
+      Meter meter(threads);
+      const double start = sim->time();
+      for (int s = 0; s < 5; ++s) meter.step(*sim, 1.0);
+      meter.finish(m, sim->particles().fluid_count, sim->time() - start);
+      m.error_name = "none (cost per step only)";
+      timed += m.wall_seconds;
+      runs.push_back(m);
+    }
+    std::sort(runs.begin(), runs.end(),
+              [](const Measurement& a, const Measurement& b) { return a.wall_seconds < b.wall_seconds; });
+    Measurement median = runs[runs.size() / 2];
+    if (runs.size() > 1) {
+      char note[96];
+      std::snprintf(note, sizeof note, "median of %zu runs (%.3g to %.3g s)", runs.size(), runs.front().wall_seconds,
+                    runs.back().wall_seconds);
+      median.note = note;
+    }
+    return median;
   });
 }
 

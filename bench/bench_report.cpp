@@ -227,10 +227,12 @@ std::string markdown(const Case& c, const std::vector<Measurement>& rows, const 
     md << "\nExponent p of cost per step ~ N^p between successive levels:";
     for (const auto& [key, list] : series) {
       md << " " << key.first << " (" << key.second << " thr):";
-      for (std::size_t i = 1; i < list.size(); ++i) {
-        const double cost0 = list[i - 1]->wall_seconds / list[i - 1]->steps, cost1 = list[i]->wall_seconds / list[i]->steps;
-        md << " " << format("%.2f", std::log(cost1 / cost0) / std::log(double(list[i]->particles) / list[i - 1]->particles));
-      }
+      auto exponent = [](const Measurement* from, const Measurement* to) {
+        const double cost0 = from->wall_seconds / from->steps, cost1 = to->wall_seconds / to->steps;
+        return std::log(cost1 / cost0) / std::log(double(to->particles) / from->particles);
+      };
+      for (std::size_t i = 1; i < list.size(); ++i) md << " " << format("%.2f", exponent(list[i - 1], list[i]));
+      if (list.size() > 2) md << " (first to last level: " << format("%.3f", exponent(list.front(), list.back())) << ")";
       md << ";";
     }
     md << "\n";
