@@ -1,5 +1,6 @@
 #include "geometry/seeding.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -13,6 +14,10 @@ namespace {
 int cells_along(double extent, double r0) { return static_cast<int>(std::floor(extent / r0 + 1e-9)); }
 
 // Per-axis lattice coordinates of a box wall: inside the box, and `layers` beyond each face.
+// Inside, the spacing is the extent over the nearest whole number of r0, so that the samples
+// reach both faces: on an r0 lattice a wall whose length is not a multiple of r0 had a hole at
+// its upper corner (up to 2 r0 between the last particle inside and the first beyond the face),
+// and in the peers' 4 m tank at r0 = 23.7 mm a fluid particle sank through it and left the domain.
 struct AxisSample {
   double coordinate;
   int side;       // -1 beyond the lower face, 0 inside, +1 beyond the upper face
@@ -22,9 +27,11 @@ struct AxisSample {
 template <int D>
 std::vector<AxisSample> axis_samples(const BoxWall<D>& wall, int k, double r0, int layers) {
   std::vector<AxisSample> samples;
-  const int inside = cells_along(wall.upper[k] - wall.lower[k], r0);
+  const double extent = wall.upper[k] - wall.lower[k];
+  const int inside = std::max(1, static_cast<int>(std::lround(extent / r0)));
+  const double spacing = extent / inside;
   for (int j = layers - 1; j >= 0; --j) samples.push_back({wall.lower[k] - (j + 0.5) * r0, -1, (j + 0.5) * r0});
-  for (int i = 0; i < inside; ++i) samples.push_back({wall.lower[k] + (i + 0.5) * r0, 0, 0.0});
+  for (int i = 0; i < inside; ++i) samples.push_back({wall.lower[k] + (i + 0.5) * spacing, 0, 0.0});
   for (int j = 0; j < layers; ++j) samples.push_back({wall.upper[k] + (j + 0.5) * r0, +1, (j + 0.5) * r0});
   return samples;
 }
