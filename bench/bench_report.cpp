@@ -224,23 +224,25 @@ std::string markdown(const Case& c, const std::vector<Measurement>& rows, const 
   if (c.name == "scaling") {
     std::map<std::pair<std::string, int>, std::vector<const Measurement*>> series;
     for (const Measurement* m : mine) series[{m->variant, m->threads}].push_back(m);
+    auto exponent = [](const Measurement* from, const Measurement* to) {
+      const double cost0 = from->wall_seconds / from->steps, cost1 = to->wall_seconds / to->steps;
+      return std::log(cost1 / cost0) / std::log(double(to->particles) / from->particles);
+    };
     md << "\nExponent p of cost per step ~ N^p between successive levels:";
     for (const auto& [key, list] : series) {
       md << " " << key.first << " (" << key.second << " thr):";
-      auto exponent = [](const Measurement* from, const Measurement* to) {
-        const double cost0 = from->wall_seconds / from->steps, cost1 = to->wall_seconds / to->steps;
-        return std::log(cost1 / cost0) / std::log(double(to->particles) / from->particles);
-      };
       for (std::size_t i = 1; i < list.size(); ++i) md << " " << format("%.2f", exponent(list[i - 1], list[i]));
-      if (list.size() > 2) md << " (first to last level: " << format("%.3f", exponent(list.front(), list.back())) << ")";
+      if (list.size() > 2)
+        md << " (first to last level: " << format("%.3f", exponent(list.front(), list.back())) << ")";
       md << ";";
     }
     md << "\n";
   }
-  if (const auto png = plots.find(c.name); png != plots.end())
-    md << "\n![" << c.name << (cost_only(c.name, rows) ? ": wall time per step against particles" : ": error against wall time")
-       << "]("
+  if (const auto png = plots.find(c.name); png != plots.end()) {
+    const char* caption = cost_only(c.name, rows) ? "wall time per step against particles" : "error against wall time";
+    md << "\n![" << c.name << ": " << caption << "]("
        << std::filesystem::relative(std::filesystem::absolute(png->second), markdown_folder).string() << ")\n";
+  }
   return md.str();
 }
 

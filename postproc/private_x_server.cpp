@@ -30,11 +30,12 @@ std::string find_in_path(const std::string& program) {
   }
   return {};
 }
-// An X server resets when its last client disconnects (xvfb-run starts Xvfb without -noreset), and a
-// connection attempted during the reset is refused. VTK does not check: its interactor passes the
-// null display on to XSync and the process dies with SIGSEGV (4 of 100 runs of the rendering tests,
-// two at a time under one xvfb-run). So the connection is opened here, retried every 50 ms for up to `seconds`,
-// and then held, which keeps the server from resetting while this process renders.
+// An X server resets when its last client disconnects (xvfb-run starts Xvfb without -noreset),
+// and a connection attempted during the reset is refused. VTK does not check: its interactor
+// passes the null display on to XSync and the process dies with SIGSEGV (4 of 100 runs of the
+// rendering tests, two at a time under one xvfb-run). So the connection is opened here, retried
+// every 50 ms for up to `seconds`, and then held, which keeps the server from resetting while
+// this process renders.
 Display* open_connection(const std::string& display, double seconds) {
   for (int tries = 0;; ++tries) {
     if (Display* connection = XOpenDisplay(display.c_str())) return connection;
@@ -59,8 +60,7 @@ PrivateXServer::PrivateXServer() {
 void PrivateXServer::start() {
   const char* display = std::getenv("DISPLAY");
   if (display && *display) {
-    // Under load an Xvfb shared by parallel tests has been seen not to answer for a while (CI, "bad X
-    // server connection"): up to 5 s are given, then a private Xvfb replaces it.
+    // A server that does not answer within 5 s is replaced by a private Xvfb.
     const std::string value = display;
     if ((connection_ = open_connection(value, 5.0))) {
       display_ = value;

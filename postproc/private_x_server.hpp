@@ -30,7 +30,7 @@ class PrivateXServer {
   const std::string& display() const { return display_; }
 
  private:
-  void start();  // when DISPLAY is unset; throws DisplayError
+  void start();  // one attempt: connect, or start Xvfb and connect; throws DisplayError
   pid_t pid_ = -1;
   _XDisplay* connection_ = nullptr;
   std::string display_;
