@@ -192,7 +192,8 @@ std::vector<Measurement> poiseuille(const Options& options) {
   const std::vector<int> levels = options.smallest ? std::vector<int>{20} : std::vector<int>{20, 40, 80};
   const std::vector<Variant> variants = {
       {"implicit", {"viscosity.scheme=implicit"}},
-      {"implicit_geometric", {"viscosity.scheme=implicit", "viscosity.pair_mean=pair_strain_geometric"}},
+      {"implicit_morris", {"viscosity.scheme=implicit", "viscosity.stress_form_weight=0"}},
+      {"implicit_geometric", {"viscosity.scheme=implicit", "viscosity.stress_form_weight=0", "viscosity.pair_mean=pair_strain_geometric"}},
       {"implicit_amg", {"viscosity.scheme=implicit", "pressure.solver=amg_pcg", "viscosity.solver=amg_pcg"}},
       {"implicit_cholmod", {"viscosity.scheme=implicit", "pressure.solver=cholmod", "viscosity.solver=cholmod"}},
       {"explicit", {"viscosity.scheme=explicit"}, true}};
@@ -390,6 +391,7 @@ std::vector<Measurement> casting(const Options& options) {
   const double reference_r0 = reference_level(options, levels);
   const std::vector<Variant> variants = {
       {"default", {}},
+      {"morris", {"viscosity.stress_form_weight=0"}},
       {"penalty", {"fibres.constraint=penalty"}},
       {"amg_pcg", {"pressure.solver=amg_pcg", "viscosity.solver=amg_pcg"}},
       // A short time.end: the scene check refuses an explicit run of more than 1e9 steps.

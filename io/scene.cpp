@@ -584,6 +584,7 @@ SceneSetup<D> make_setup(const Scene& scene) {
   c.picard_iterations = s["viscosity"]["picard_iterations"];
   c.picard_tolerance = s["viscosity"]["picard_tolerance"];
   c.pair_mean = pair_mean_from_name(s["viscosity"]["pair_mean"]);
+  c.stress_form_weight = s["viscosity"]["stress_form_weight"];
 
   const auto& p = s["pressure"];
   c.pressure_solver = {p["solver"], p["tolerance"], p["max_iterations"]};

@@ -74,6 +74,9 @@ struct SimulationSettings {
   int picard_iterations = 5;  // 1 = viscosity lagged from the previous step
   double picard_tolerance = 1e-3;
   PairMean pair_mean = PairMean::pair_strain;
+  // Weight w of the stress (mixed) form of the viscous term, blended into Morris's operator by a
+  // deferred correction inside the Picard sweeps (viscosity.hpp); 0 = Morris's operator alone.
+  double stress_form_weight = 0.8;
 
   LinearSolverSettings pressure_solver{"cg_ichol", 1e-8, 2000};
   // Incremental pressure correction: the predictor carries -grad p_n / rho and the PPE solves for

@@ -7,6 +7,7 @@ namespace fibresph {
 template <int D>
 ViscousPredictor<D>::ViscousPredictor(const SimulationSettings<D>& settings)
     : settings_(settings), explicit_(settings.viscosity_scheme == ViscosityScheme::explicit_),
+      stress_form_(settings.stress_form_weight > 0.0 && !settings.rheology.is_newtonian()),
       eps2_(0.01 * settings.h() * settings.h()),
       normalisation_(laplacian_normalisation(Kernel<D>(settings.kernel, settings.h()), settings.r0, eps2_)) {
   if (settings.viscosity_scheme != ViscosityScheme::explicit_) solver_ = make_linear_solver(settings.viscosity_solver);
@@ -61,6 +62,35 @@ double ViscousPredictor<D>::pair_coefficient(const ParticleSet<D>& particles,
 }
 
 template <int D>
+void ViscousPredictor<D>::stress_form_correction(const ParticleSet<D>& particles,
+                                                 const NeighbourList<D>& neighbours,
+                                                 const KernelCorrection<D>& correction,
+                                                 const Eigen::VectorXd& volume) {
+  const int n = particles.fluid_count;
+  const auto& u = *strain_velocity_;
+  const auto& g = *strain_gradient_;
+  const double w = settings_.stress_form_weight;
+  stress_.resize(n);
+  stress_correction_.setZero(D, n);
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) stress_[a] = particles.effective_viscosity[a] * (g[a] + g[a].transpose());
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    if (particles.free_surface[a]) continue;
+    Vec<D> stress_divergence = Vec<D>::Zero(), morris = Vec<D>::Zero();
+    bool interior = true;
+    for (int p = neighbours.begin(a); p < neighbours.end(a) && interior; ++p) {
+      const int b = neighbours.neighbour(p);
+      interior = b < n && !particles.free_surface[b];
+      if (!interior) break;
+      stress_divergence += volume[b] * (stress_[b] - stress_[a]) * correction.corrected_gradient(a, p, neighbours);
+      morris -= pair_coefficient(particles, neighbours, a, p, b) * (u.col(a) - u.col(b));
+    }
+    if (interior) stress_correction_.col(a) = w * (stress_divergence / particles.density[a] - morris);
+  }
+}
+
+template <int D>
 void ViscousPredictor<D>::explicit_step(const ParticleSet<D>& particles,
                                         const NeighbourList<D>& neighbours, const WallModel<D>& walls,
                                         double dt, VecArray<D>& u_star) const {
@@ -75,6 +105,7 @@ void ViscousPredictor<D>::explicit_step(const ParticleSet<D>& particles,
                               : walls.viscous_difference(b, neighbours.r(p), a, ua);
       acceleration -= pair_coefficient(particles, neighbours, a, p, b) * du;
     }
+    if (stress_form_) acceleration += stress_correction_.col(a);
     u_star.col(a) = ua + dt * acceleration;
   }
 }
@@ -101,6 +132,7 @@ SolveReport ViscousPredictor<D>::implicit_solve(const ParticleSet<D>& particles,
     const double ma = particles.mass[a];
     Mat<D> diagonal = ma * Mat<D>::Identity();
     Vec<D> rhs = ma * (particles.velocity.col(a) + dt * body_acceleration(particles, a));
+    if (stress_form_) rhs += ma * dt * stress_correction_.col(a);
     int t = start[a];
     for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
       const int b = neighbours.neighbour(p);
@@ -141,6 +173,7 @@ ViscousReport ViscousPredictor<D>::predict(ParticleSet<D>& particles, const Neig
   if (explicit_) {
     strain_velocity_ = &particles.velocity;
     strain_gradient_ = &gradient;
+    if (stress_form_) stress_form_correction(particles, neighbours, correction, volume);
     explicit_step(particles, neighbours, walls, dt, u_star);
     report.picard_sweeps = 1;
     return report;
@@ -153,6 +186,7 @@ ViscousReport ViscousPredictor<D>::predict(ParticleSet<D>& particles, const Neig
   strain_gradient_ = &gradient;
   for (int sweep = 0; sweep < settings_.picard_iterations; ++sweep) {
     if (iterate) previous = u_star.leftCols(n);
+    if (stress_form_) stress_form_correction(particles, neighbours, correction, volume);
     const SolveReport solve = implicit_solve(particles, neighbours, walls, dt, u_star);
     report.iterations += solve.iterations;
     report.residual = solve.residual;

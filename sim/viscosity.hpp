@@ -8,6 +8,17 @@
 //  - implicit: (m_a I + dt m_a K) u* = m_a (u_n + dt g), one sparse SPD solve for all components,
 //    the viscosity lagged from u_n and optionally Picard-iterated on u*, so dt is limited by CFL only;
 //  - auto: explicit in the steps whose dt eq. 12 does not limit, implicit in the others.
+// Stress form (viscosity.stress_form_weight = w > 0, non-Newtonian scenes): Morris's operator
+// takes its viscosity from a pair, so a plug particle within 2h of a yield surface, whose kernel
+// gradient is smeared across the kink in the strain rate, softens the pairs of the plug's last
+// rows and they shear (docs/validation.md, "Why the plug edge is off"). The stress form
+//   [div tau / rho]_a = sum_b V_b (tau_b - tau_a) L_a grad_a W_ab / rho_a,  tau = mu (G + G^T),
+// carries the stress, which is smooth across a yield surface, so the plug keeps its rigidity up
+// to it; alone it leaves an odd-even velocity mode undamped (its two-ring stencil does not see
+// it). The predictor uses (1 - w) Morris + w stress form on particles whose support holds no wall
+// or free-surface particle (Morris's wall ghosts and truncated supports elsewhere), as a deferred
+// correction w (stress form - Morris)(u_k) on the right-hand side of the same SPD system, from
+// the velocity of the last Picard sweep, so at the sweeps' fixed point the blend holds exactly.
 #include <memory>
 #include <vector>
 
@@ -60,6 +71,8 @@ class ViscousPredictor {
   }
   double pair_coefficient(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours, int a,
                           int p, int b) const;
+  void stress_form_correction(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
+                              const KernelCorrection<D>& correction, const Eigen::VectorXd& volume);
   void explicit_step(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
                      const WallModel<D>& walls, double dt, VecArray<D>& u_star) const;
   SolveReport implicit_solve(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
@@ -73,6 +86,9 @@ class ViscousPredictor {
   // What the last predict() left them at, for predict_again().
   VecArray<D> last_strain_velocity_;
   std::vector<Mat<D>> last_strain_gradient_;
+  bool stress_form_;
+  std::vector<Mat<D>> stress_;     // tau_a at the sweep's velocity (fluid particles)
+  VecArray<D> stress_correction_;  // w (stress form - Morris) as an acceleration, zero off the interior
   double eps2_;
   double normalisation_;  // laplacian_normalisation() of the kernel
   std::unique_ptr<LinearSolver> solver_;

@@ -160,10 +160,13 @@ TEST(Poiseuille, NewtonianStartUpFollowsTheSeries) {
 struct BinghamCase {
   double xi;
   int across;
+  // The defaults: the stress form blended in at w = 0.8 (viscosity.hpp). w = 0 is Morris's
+  // operator alone, kept to compare with the guard of its measured plug edge.
+  double stress_form_weight = 0.8;
   std::string pair_mean = "pair_strain";
-  double edge_guard = 3.0;  // [r0] the measured state, until VALIDATION.md's 1 r0 is reached
+  double edge_limit = 1.0;  // [r0] VALIDATION.md 1b
   friend void PrintTo(const BinghamCase& c, std::ostream* os) {
-    *os << "xi " << c.xi << ", " << c.across << " across, " << c.pair_mean;
+    *os << "xi " << c.xi << ", " << c.across << " across, stress form " << c.stress_form_weight << ", " << c.pair_mean;
   }
 };
 
@@ -173,6 +176,7 @@ TEST_P(BinghamPoiseuilleFlow, MatchesTheRegularisedReference) {
   const auto c = GetParam();
   auto overrides = channel(c.across, c.xi, tau0);
   overrides.push_back("viscosity.pair_mean=" + c.pair_mean);
+  overrides.push_back("viscosity.stress_form_weight=" + std::to_string(c.stress_form_weight));
   auto sim = testing::make_simulation<2>("poiseuille_bingham_2d.json", overrides);
   sim->advance(1.0);
   const postproc::BinghamPoiseuille ref(tau0 / (c.xi * H), H, eta, tau0, m);
@@ -181,24 +185,26 @@ TEST_P(BinghamPoiseuilleFlow, MatchesTheRegularisedReference) {
   RecordProperty("plug_velocity_error", testing::scientific(p.centre_error));
   EXPECT_LE(p.l2, 0.02);
   EXPECT_LE(p.centre_error, 0.01);
-  // VALIDATION.md asks for the plug edge within one r0. The solver is not there yet: the yield
-  // surface it produces lies 1.5 r0 (xi = 0.25) and 2.5 r0 (xi = 0.5) inside the exact one, 1.5 r0
-  // at xi = 0.5 with the geometric face mean (the same estimator on the exact velocity field is
-  // 0.5 r0 off), so this guards the measured state until the gap is closed.
+  // The estimator itself, on the exact velocity field, is 0.5 r0 off (docs/validation.md), so
+  // 0.5 r0 is the best a row-by-row reading gives.
   const double r0 = 2 * H / c.across;
   const double edge_error = std::abs(plug_half_width(sim->particles(), r0) - c.xi * H) / r0;
   RecordProperty("plug_edge_error_r0", testing::scientific(edge_error));
-  EXPECT_LE(edge_error, c.edge_guard);
+  EXPECT_LE(edge_error, c.edge_limit);
 }
 
-// All at 40 particles across, the resolution VALIDATION.md names. With the pair-strain viscosity
-// and Picard sweeps (the defaults) xi = 0.5 has its plug velocity 0.57 % off at n = 40 (the harmonic
-// mean of lagged particle viscosities: 2.0 %); the geometric face mean -0.52 %, its edge 1 r0 closer.
+// At 40 particles across, the resolution VALIDATION.md names. With the defaults the plug edge is
+// 0.5 r0 off at both xi. Morris's operator alone (w = 0) puts it 1.5 r0 (xi = 0.25) and 2.5 r0
+// (xi = 0.5) inside the exact one, 1.5 r0 with the geometric face mean: those cases guard that
+// measured state (edges fall on row centres, k + 1/2 r0), so a change that moves them shows.
 INSTANTIATE_TEST_SUITE_P(Plug, BinghamPoiseuilleFlow,
                          ::testing::Values(BinghamCase{0.25, 40}, BinghamCase{0.5, 40},
-                                           BinghamCase{0.5, 40, "pair_strain_geometric", 2.0}),
+                                           BinghamCase{0.25, 40, 0.0, "pair_strain", 2.0},
+                                           BinghamCase{0.5, 40, 0.0, "pair_strain", 3.0},
+                                           BinghamCase{0.5, 40, 0.0, "pair_strain_geometric", 2.0}),
                          [](const auto& info) {
                            return "xi" + std::to_string(static_cast<int>(info.param.xi * 100)) +
+                                  (info.param.stress_form_weight > 0.0 ? "" : "_morris") +
                                   (info.param.pair_mean == "pair_strain" ? "" : "_" + info.param.pair_mean);
                          });
 
