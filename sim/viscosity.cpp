@@ -71,22 +71,35 @@ void ViscousPredictor<D>::stress_form_correction(const ParticleSet<D>& particles
   const auto& g = *strain_gradient_;
   const double w = settings_.stress_form_weight;
   stress_.resize(n);
+  full_support_.resize(n);
   stress_correction_.setZero(D, n);
 #pragma omp parallel for schedule(static)
-  for (int a = 0; a < n; ++a) stress_[a] = particles.effective_viscosity[a] * (g[a] + g[a].transpose());
+  for (int a = 0; a < n; ++a) {
+    stress_[a] = particles.effective_viscosity[a] * (g[a] + g[a].transpose());
+    bool full = !particles.free_surface[a];
+    for (int p = neighbours.begin(a); p < neighbours.end(a) && full; ++p) {
+      const int b = neighbours.neighbour(p);
+      full = b < n && !particles.free_surface[b];
+    }
+    full_support_[a] = full;
+  }
+  // Only where a and all its neighbours have full supports: a gradient from a truncated support
+  // (wall ghosts, free surface) is first-order in r0, and the difference of stresses divided by
+  // the spacing would turn that into an O(1) force error (on the channel it shifted the whole
+  // profile by 0.1 % of the plug velocity, at every resolution).
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
-    if (particles.free_surface[a]) continue;
+    bool interior = full_support_[a];
+    for (int p = neighbours.begin(a); p < neighbours.end(a) && interior; ++p)
+      interior = full_support_[neighbours.neighbour(p)];
+    if (!interior) continue;
     Vec<D> stress_divergence = Vec<D>::Zero(), morris = Vec<D>::Zero();
-    bool interior = true;
-    for (int p = neighbours.begin(a); p < neighbours.end(a) && interior; ++p) {
+    for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
       const int b = neighbours.neighbour(p);
-      interior = b < n && !particles.free_surface[b];
-      if (!interior) break;
       stress_divergence += volume[b] * (stress_[b] - stress_[a]) * correction.corrected_gradient(a, p, neighbours);
       morris -= pair_coefficient(particles, neighbours, a, p, b) * (u.col(a) - u.col(b));
     }
-    if (interior) stress_correction_.col(a) = w * (stress_divergence / particles.density[a] - morris);
+    stress_correction_.col(a) = w * (stress_divergence / particles.density[a] - morris);
   }
 }
 

@@ -15,10 +15,12 @@
 //   [div tau / rho]_a = sum_b V_b (tau_b - tau_a) L_a grad_a W_ab / rho_a,  tau = mu (G + G^T),
 // carries the stress, which is smooth across a yield surface, so the plug keeps its rigidity up
 // to it; alone it leaves an odd-even velocity mode undamped (its two-ring stencil does not see
-// it). The predictor uses (1 - w) Morris + w stress form on particles whose support holds no wall
-// or free-surface particle (Morris's wall ghosts and truncated supports elsewhere), as a deferred
-// correction w (stress form - Morris)(u_k) on the right-hand side of the same SPD system, from
-// the velocity of the last Picard sweep, so at the sweeps' fixed point the blend holds exactly.
+// it). The predictor uses (1 - w) Morris + w stress form on particles whose neighbours' supports
+// hold no wall or free-surface particle (Morris's wall ghosts and truncated supports elsewhere),
+// as a deferred correction w (stress form - Morris)(u_k) on the right-hand side of the same SPD
+// system, from the velocity of the last Picard sweep, so at the sweeps' fixed point the blend
+// holds exactly.
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -88,6 +90,7 @@ class ViscousPredictor {
   std::vector<Mat<D>> last_strain_gradient_;
   bool stress_form_;
   std::vector<Mat<D>> stress_;     // tau_a at the sweep's velocity (fluid particles)
+  std::vector<std::uint8_t> full_support_;  // no wall or free-surface particle among a's neighbours
   VecArray<D> stress_correction_;  // w (stress form - Morris) as an acceleration, zero off the interior
   double eps2_;
   double normalisation_;  // laplacian_normalisation() of the kernel
