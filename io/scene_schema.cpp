@@ -196,7 +196,7 @@ std::vector<KeySpec> build() {
              "Viscosity of a particle pair: mu of the pair's own strain rate (face gradient; pair_strain_geometric scales the face gradient's mean to the geometric mean of the two particles' shear rates, which puts a yield surface up to 1 r0 closer to the exact one at a slightly larger velocity error, docs/validation.md), the harmonic or arithmetic mean of the particle viscosities, or mu of their mean shear rate."),
       number("viscosity.stress_form_weight", 0.8, "-",
              "Non-Newtonian scenes: weight w of the stress form div(mu (grad u + grad u^T)) of the viscous term, blended with Morris's operator "
-             "((1 - w) Morris + w stress form) on particles whose support holds no wall or free-surface particle, through a deferred correction "
+             "((1 - w) Morris + w stress form) on particles whose neighbours' supports hold no wall or free-surface particle, through a deferred correction "
              "inside the Picard sweeps; it puts a yield surface where the exact one is (docs/validation.md). 0 = Morris's operator alone; "
              "w = 1 would leave the stress form's odd-even velocity mode undamped.", 0.0, 0.95),
 
