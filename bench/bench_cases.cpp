@@ -11,6 +11,7 @@
 #include <memory>
 #include <type_traits>
 
+#include "casting_history.hpp"
 #include "postproc/casting_metrics.hpp"
 #include "postproc/poiseuille_reference.hpp"
 #include "postproc/surge_front.hpp"
@@ -325,25 +326,6 @@ std::vector<Measurement> hydrostatic(const Options& options) {
 
 // --- The paper's square-mould casting with fibres ---------------------------------------------
 
-struct CastingHistory {
-  std::vector<double> time, fill;
-  double orientation_x = std::nan("");  // <|e_x|> of the fibres whose centre is in the mould
-};
-
-double mould_orientation_x(const ParticleSet<2>& q, const Domain<2>& domain) {
-  double sum = 0.0;
-  int count = 0;
-  for (const auto& f : q.fibres) {
-    const Vec<2> a = q.position.col(f.first);
-    const Vec<2> d = domain.displacement(q.position.col(f.second), a);
-    const Vec<2> centre = a + 0.5 * d;
-    if (centre.x() < 0.0 || centre.x() > 0.2 || centre.y() < 0.0 || centre.y() > 0.2) continue;
-    sum += std::abs(d.x()) / d.norm();
-    ++count;
-  }
-  return count > 0 ? sum / count : std::nan("");
-}
-
 // Counts the steps and samples the fill fraction at every output frame (the scene's 0.05 s).
 struct CastObserver : SimulationObserver<2> {
   CastObserver(Meter& m, const postproc::CastingMetrics& c, CastingHistory& h) : meter(m), metrics(c), history(h) {}
@@ -398,9 +380,17 @@ std::vector<Measurement> casting(const Options& options) {
       {"explicit", {"viscosity.scheme=explicit", "time.end=1e-4"}, true}};
   const int threads = *std::max_element(options.threads.begin(), options.threads.end());
   Measurement ref_row = reference_row("casting", "fill fraction vs t", "<|e_x|> at the end", reference_r0);
-  Meter ref_meter(threads);
-  const CastingHistory ref = cast({"resolution.r0=" + std::to_string(reference_r0)}, ref_meter, ref_row);
-  ref_row.note = "default settings";
+  const std::vector<std::string> ref_overrides = {"resolution.r0=" + std::to_string(reference_r0)};
+  CastingHistory ref;
+  if (!options.reference_run.empty()) {
+    ref = read_casting_run(options.reference_run,
+                           io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), ref_overrides),
+                           ref_row);
+  } else {
+    Meter ref_meter(threads);
+    ref = cast(ref_overrides, ref_meter, ref_row);
+    ref_row.note = "default settings";
+  }
   if (options.report) options.report(ref_row);
   std::vector<Measurement> rows{ref_row};
   const auto measured = sweep("casting", options, variants, levels, [&](const Variant& variant, double r0, int t) {
@@ -475,6 +465,10 @@ std::vector<Measurement> peer_dam_break(const Options& options) {
       {"default", {}},
       {"amg_pcg", {"pressure.solver=amg_pcg"}},
       {"amg_one_sweep", {"pressure.solver=amg_pcg", "pressure.laplacian_correction=false"}},
+      // Longer steps: the scene's CFL coefficient 0.1 (paper eq. 12) raised towards DFSPH's
+      // (0.4 of the particle diameter), the step count the peers' timing is for.
+      {"amg_one_sweep_alpha0.2", {"pressure.solver=amg_pcg", "pressure.laplacian_correction=false", "time.alpha1=0.2"}},
+      {"amg_one_sweep_alpha0.3", {"pressure.solver=amg_pcg", "pressure.laplacian_correction=false", "time.alpha1=0.3"}},
       {"cholmod", {"pressure.solver=cholmod"}}};
   const auto measured = sweep("peer_dam_break", options, variants, levels, [&](const Variant& variant, double r0, int t) {
     Measurement m;

@@ -17,6 +17,9 @@ struct Options {
   long explicit_steps = 0;            // steps of an extrapolated explicit run; 0 = the case's default
   std::vector<double> levels;         // r0 of the levels of the cases swept in r0 (empty: the case's)
   double reference_r0 = 0.0;          // r0 of their reference run; 0 = half the finest level
+  // casting: a finished `fibresph run` folder of the case's scene at the reference r0, read as its
+  // reference instead of running it (empty: run it here).
+  std::string reference_run;
   std::function<void(const Measurement&)> report;  // called after each run, for live output
 };
 

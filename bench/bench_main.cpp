@@ -4,9 +4,11 @@
 // per case of error against wall time, and (with --markdown) the tables into docs/benchmarks.md.
 //
 //   fibresph-bench [--cases NAME,...] [--variants NAME,...] [--threads N,...] [--smallest]
-//                  [--explicit-steps N] [--levels R0,...] [--reference R0] [--csv FILE] [--plots PREFIX]
-//                  [--markdown FILE] [--list]
+//                  [--explicit-steps N] [--levels R0,...] [--reference R0] [--reference-run DIR]
+//                  [--csv FILE] [--plots PREFIX] [--markdown FILE] [--list]
 // --levels and --reference set the r0 of the cases swept in r0 (dam_break, casting, peer_dam_break, scaling).
+// --reference-run DIR takes the casting's reference from a finished `fibresph run` folder of its
+// scene at the reference r0 (run, and resumed if need be, outside the bench) instead of running it.
 #include <omp.h>
 
 #include <cmath>
@@ -39,8 +41,8 @@ std::vector<std::string> split(const std::string& list) {
   std::fprintf(stderr,
                "fibresph-bench: %s\n"
                "usage: fibresph-bench [--cases NAME,...] [--variants NAME,...] [--threads N,...] [--smallest]\n"
-               "                      [--explicit-steps N] [--levels R0,...] [--reference R0] [--csv FILE]\n"
-               "                      [--plots PREFIX] [--markdown FILE] [--list]\n",
+               "                      [--explicit-steps N] [--levels R0,...] [--reference R0] [--reference-run DIR]\n"
+               "                      [--csv FILE] [--plots PREFIX] [--markdown FILE] [--list]\n",
                problem.c_str());
   std::exit(2);
 }
@@ -93,6 +95,8 @@ int main(int argc, char** argv) {
       for (const auto& r0 : split(argv[++i])) options.levels.push_back(positive_number(r0, "--levels"));
     } else if (a == "--reference" && has_value) {
       options.reference_r0 = positive_number(argv[++i], "--reference");
+    } else if (a == "--reference-run" && has_value) {
+      options.reference_run = argv[++i];
     } else if (a == "--csv" && has_value) {
       csv = argv[++i];
     } else if (a == "--plots" && has_value) {

@@ -204,11 +204,12 @@ std::string markdown(const Case& c, const std::vector<Measurement>& rows, const 
      << first.error_name << " | " << (first.error2_name.empty() ? "-" : first.error2_name) << " | note |\n";
   md << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const Measurement* m : mine)
-    md << "| " << m->variant << " | " << m->level << " | " << m->threads << " | " << m->particles << " | "
+    md << "| " << m->variant << " | " << m->level << " | " << (m->threads > 0 ? std::to_string(m->threads) : "-")
+       << " | " << m->particles << " | "
        << steps_text(*m) << " | " << format("%.3g", m->mean_dt) << " | " << wall_text(*m) << " | "
        << format("%.3g", m->particle_steps_per_second) << " | " << format("%.1f", m->ppe_iterations_per_step) << " | "
-       << format("%.1f", m->viscous_iterations_per_step) << " | " << format("%.0f", m->peak_memory_mb) << " | "
-       << (m->reference ? "reference" : percent(m->error)) << " | " << (m->reference ? "-" : percent(m->error2))
+       << format("%.1f", m->viscous_iterations_per_step) << " | " << (std::isnan(m->peak_memory_mb) ? "-" : format("%.0f", m->peak_memory_mb))
+       << " | " << (m->reference ? "reference" : percent(m->error)) << " | " << (m->reference ? "-" : percent(m->error2))
        << " | " << m->note << " |\n";
   // Thread speed-up: the same variant and level at the fewest and the most threads.
   std::map<std::pair<std::string, std::string>, std::map<int, double>> walls;

@@ -26,6 +26,11 @@ class LinearSolver {
   // Factorises (direct) or builds the preconditioner (Krylov) for a; a must outlive the solves.
   // Returns false when a cannot be factorised (not positive definite).
   virtual bool compute(const SparseMatrix& a) = 0;
+  // The same, for a matrix whose unknowns are those of the last compute, in the same order (only
+  // coefficients and pattern changed: the viscous system of the next Picard sweep or step). A
+  // Krylov solver may then keep the preconditioner it built for an earlier matrix, as long as
+  // its solves still converge nearly as fast as right after a fresh build.
+  virtual bool compute_same_unknowns(const SparseMatrix& a) { return compute(a); }
   // Solves with the last computed matrix, as often as needed; x holds the initial guess on entry
   // (warm start for Krylov methods) and the solution on exit.
   virtual SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;

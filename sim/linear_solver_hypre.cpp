@@ -8,6 +8,7 @@
 #include <HYPRE_IJ_mv.h>
 #include <HYPRE_parcsr_ls.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <mutex>
@@ -36,33 +37,109 @@ void start_hypre() {
   });
 }
 
+// The multigrid set-up (coarsening, interpolation, coarse operators) costs about ten V-cycles
+// (measured on the casting's PPE and viscous systems: 12 and 10). For a matrix with the same
+// unknowns as the last one (compute_same_unknowns: the viscous system of the next Picard sweep,
+// the PPE of the next step), the hierarchy built for an earlier matrix is kept as the
+// preconditioner: a V-cycle of any fixed SPD matrix is a valid CG preconditioner, and one of a
+// nearby matrix is nearly as good. Each solve with a kept hierarchy is compared with the solve in
+// the same place after the last build (the first solve after a compute, the second, ...); the
+// hierarchy is rebuilt at the next compute once the iterations taken beyond those add up to more
+// than a set-up costs, and at once when a solve does not converge within twice the iterations
+// taken after the build (plus ten).
 class HypreAmgPcgSolver final : public LinearSolver {
  public:
   explicit HypreAmgPcgSolver(const LinearSolverSettings& settings) : settings_(settings) { start_hypre(); }
-  ~HypreAmgPcgSolver() override { release(); }
+  ~HypreAmgPcgSolver() override {
+    destroy_solvers();
+    if (ij_matrix_ != amg_matrix_) destroy_matrix(ij_matrix_);
+    destroy_matrix(amg_matrix_);
+    destroy_vectors();
+  }
 
-  bool compute(const SparseMatrix& a) override {
-    release();
+  bool compute(const SparseMatrix& a) override { return build(a, false); }
+  bool compute_same_unknowns(const SparseMatrix& a) override { return build(a, true); }
+
+  SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    SolveReport report;
+    if (n_ == 0) {
+      report.converged = true;
+      return report;
+    }
+    if (x.size() != b.size()) x = Eigen::VectorXd::Zero(b.size());
+    const int place = solve_index_++;
+    if (built_for_this_matrix_) {
+      report = pcg_solve(b, x, settings_.max_iterations);
+      fresh_iterations_.push_back(report.iterations);
+      return report;
+    }
+    const int fresh = fresh_iterations_.empty() ? 0 : fresh_iterations_[std::min<std::size_t>(place, fresh_iterations_.size() - 1)];
+    const Eigen::VectorXd guess = x;
+    report = pcg_solve(b, x, std::min(settings_.max_iterations, 2 * fresh + 10));
+    if (report.converged) {
+      extra_iterations_ += std::max(0, report.iterations - fresh);
+      if (extra_iterations_ > setup_cost_iterations) stale_ = true;
+      return report;
+    }
+    // The kept hierarchy no longer preconditions this matrix: build it for this one.
+    const int stale_iterations = report.iterations;
+    destroy_solvers();
+    create_solvers();
+    set_up_multigrid();
+    built_for_this_matrix_ = true;
+    x = guess;
+    report = pcg_solve(b, x, settings_.max_iterations);
+    fresh_iterations_.assign(place + 1, report.iterations);
+    report.iterations += stale_iterations;
+    return report;
+  }
+
+ private:
+  bool build(const SparseMatrix& a, bool same_unknowns) {
     matrix_ = &a;
-    n_ = static_cast<HYPRE_BigInt>(a.rows());
+    const HYPRE_BigInt n = static_cast<HYPRE_BigInt>(a.rows());
+    const bool keep = same_unknowns && !stale_ && amg_ && n == n_;
+    if (ij_matrix_ != amg_matrix_) destroy_matrix(ij_matrix_);
+    ij_matrix_ = nullptr;
+    if (!keep) {
+      destroy_solvers();
+      destroy_matrix(amg_matrix_);
+      amg_matrix_ = nullptr;
+    }
+    if (n != n_) destroy_vectors();
+    n_ = n;
     if (n_ == 0) return true;
+    if (!b_) {
+      b_ = make_vector();
+      x_ = make_vector();
+      rows_.resize(n_);
+      for (HYPRE_BigInt r = 0; r < n_; ++r) rows_[r] = r;
+    }
     // The matrix is symmetric: its compressed columns are its rows.
     HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n_ - 1, 0, n_ - 1, &ij_matrix_);
     HYPRE_IJMatrixSetObjectType(ij_matrix_, HYPRE_PARCSR);
-    std::vector<HYPRE_Int> sizes(n_);
-    for (HYPRE_BigInt r = 0; r < n_; ++r) sizes[r] = a.outerIndexPtr()[r + 1] - a.outerIndexPtr()[r];
-    HYPRE_IJMatrixSetRowSizes(ij_matrix_, sizes.data());
+    sizes_.resize(n_);
+    for (HYPRE_BigInt r = 0; r < n_; ++r) sizes_[r] = a.outerIndexPtr()[r + 1] - a.outerIndexPtr()[r];
+    HYPRE_IJMatrixSetRowSizes(ij_matrix_, sizes_.data());
     HYPRE_IJMatrixInitialize(ij_matrix_);
-    rows_.resize(n_);
-    for (HYPRE_BigInt r = 0; r < n_; ++r) rows_[r] = r;
     columns_.assign(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
-    HYPRE_IJMatrixSetValues(ij_matrix_, static_cast<HYPRE_Int>(n_), sizes.data(), rows_.data(), columns_.data(),
+    HYPRE_IJMatrixSetValues(ij_matrix_, static_cast<HYPRE_Int>(n_), sizes_.data(), rows_.data(), columns_.data(),
                             a.valuePtr());
     HYPRE_IJMatrixAssemble(ij_matrix_);
     HYPRE_IJMatrixGetObject(ij_matrix_, reinterpret_cast<void**>(&parcsr_));
-    b_ = make_vector();
-    x_ = make_vector();
+    solve_index_ = 0;
+    built_for_this_matrix_ = !keep;
+    if (!keep) {
+      create_solvers();
+      set_up_multigrid();
+    } else {
+      // The new operator for CG; the preconditioner's set-up is the no-op (the kept hierarchy).
+      HYPRE_ParCSRPCGSetup(pcg_, parcsr_, vector(b_), vector(x_));
+    }
+    return true;
+  }
 
+  void create_solvers() {
     HYPRE_BoomerAMGCreate(&amg_);
     HYPRE_BoomerAMGSetMaxIter(amg_, 1);  // one V-cycle per CG iteration
     HYPRE_BoomerAMGSetTol(amg_, 0.0);
@@ -77,20 +154,24 @@ class HypreAmgPcgSolver final : public LinearSolver {
     HYPRE_PCGSetMaxIter(pcg_, settings_.max_iterations);
     HYPRE_PCGSetTwoNorm(pcg_, 1);  // |r| / |b|, the measure of the other solvers
     HYPRE_PCGSetPrecond(pcg_, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                        reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg_);
-    set(b_, Eigen::VectorXd::Zero(n_));
-    set(x_, Eigen::VectorXd::Zero(n_));
-    HYPRE_ParCSRPCGSetup(pcg_, parcsr_, vector(b_), vector(x_));
-    return true;
+                        reinterpret_cast<HYPRE_PtrToSolverFcn>(keep_hierarchy), amg_);
   }
 
-  SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
-    SolveReport report;
-    if (n_ == 0) {
-      report.converged = true;
-      return report;
-    }
-    if (x.size() != b.size()) x = Eigen::VectorXd::Zero(b.size());
+  // Builds the hierarchy for the current matrix and makes it the one kept.
+  void set_up_multigrid() {
+    set(b_, Eigen::VectorXd::Zero(n_));
+    set(x_, Eigen::VectorXd::Zero(n_));
+    HYPRE_BoomerAMGSetup(amg_, parcsr_, vector(b_), vector(x_));
+    HYPRE_ParCSRPCGSetup(pcg_, parcsr_, vector(b_), vector(x_));
+    if (amg_matrix_ != ij_matrix_) destroy_matrix(amg_matrix_);
+    amg_matrix_ = ij_matrix_;
+    fresh_iterations_.clear();
+    extra_iterations_ = 0;
+    stale_ = false;
+  }
+
+  SolveReport pcg_solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, int max_iterations) {
+    HYPRE_PCGSetMaxIter(pcg_, max_iterations);
     set(b_, b);
     set(x_, x);  // warm start
     HYPRE_ParCSRPCGSolve(pcg_, parcsr_, vector(b_), vector(x_));
@@ -98,13 +179,15 @@ class HypreAmgPcgSolver final : public LinearSolver {
     HYPRE_Int iterations = 0;
     HYPRE_PCGGetNumIterations(pcg_, &iterations);
     HYPRE_IJVectorGetValues(x_, static_cast<HYPRE_Int>(n_), rows_.data(), x.data());
+    SolveReport report;
     report.iterations = iterations;
     report.residual = relative_residual(*matrix_, b, x);
     report.converged = std::isfinite(report.residual) && report.residual <= 10.0 * settings_.tolerance;
     return report;
   }
 
- private:
+  static HYPRE_Int keep_hierarchy(HYPRE_Solver, HYPRE_ParCSRMatrix, HYPRE_ParVector, HYPRE_ParVector) { return 0; }
+
   HYPRE_IJVector make_vector() const {
     HYPRE_IJVector v;
     HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n_ - 1, &v);
@@ -121,25 +204,37 @@ class HypreAmgPcgSolver final : public LinearSolver {
     HYPRE_IJVectorGetObject(v, reinterpret_cast<void**>(&p));
     return p;
   }
-  void release() {
+  static void destroy_matrix(HYPRE_IJMatrix& m) {
+    if (m) HYPRE_IJMatrixDestroy(m);
+    m = nullptr;
+  }
+  void destroy_solvers() {
     if (pcg_) HYPRE_ParCSRPCGDestroy(pcg_);
     if (amg_) HYPRE_BoomerAMGDestroy(amg_);
+    pcg_ = amg_ = nullptr;
+  }
+  void destroy_vectors() {
     if (b_) HYPRE_IJVectorDestroy(b_);
     if (x_) HYPRE_IJVectorDestroy(x_);
-    if (ij_matrix_) HYPRE_IJMatrixDestroy(ij_matrix_);
-    pcg_ = amg_ = nullptr;
     b_ = x_ = nullptr;
-    ij_matrix_ = nullptr;
   }
 
   LinearSolverSettings settings_;
   const SparseMatrix* matrix_ = nullptr;
   HYPRE_BigInt n_ = 0;
   std::vector<HYPRE_BigInt> rows_, columns_;
-  HYPRE_IJMatrix ij_matrix_ = nullptr;
+  std::vector<HYPRE_Int> sizes_;
+  HYPRE_IJMatrix ij_matrix_ = nullptr;   // the current matrix, CG's operator
+  HYPRE_IJMatrix amg_matrix_ = nullptr;  // the matrix the kept hierarchy was built for
   HYPRE_ParCSRMatrix parcsr_ = nullptr;
   HYPRE_IJVector b_ = nullptr, x_ = nullptr;
   HYPRE_Solver amg_ = nullptr, pcg_ = nullptr;
+  static constexpr int setup_cost_iterations = 10;  // a build's cost in PCG iterations (above)
+  std::vector<int> fresh_iterations_;  // of the solves after the last build, in order
+  int solve_index_ = 0;                // solves since the last compute
+  bool built_for_this_matrix_ = false;
+  int extra_iterations_ = 0;           // taken with the kept hierarchy beyond fresh_iterations_
+  bool stale_ = false;
 };
 
 }  // namespace

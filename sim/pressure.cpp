@@ -61,7 +61,6 @@ PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const Nei
   PressureReport report;
   increment_ = increment;
   const int n = particles.fluid_count;
-  unknown_.assign(n, -1);
   field_.resize(n);
   for (int a = 0; a < n; ++a) field_[a] = particles.free_surface[a] ? (increment ? -particles.pressure[a] : 0.0) : 0.0;
   // A group of fluid particles with no free-surface particle among them (a channel, a tank with a
@@ -92,39 +91,42 @@ PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const Nei
     if (particles.free_surface[a]) open[root(a)] = 1;
   open_.resize(n);
   for (int a = 0; a < n; ++a) open_[a] = open[root(a)];
-  int unknowns = 0;
-  closed_group_.clear();
+  // One row per fluid particle, in particle order, so that a solver may keep its preconditioner
+  // from step to step (LinearSolver::compute_same_unknowns). A free-surface particle's row is
+  // decoupled, d p_a = 0 with d the row's Laplacian diagonal: its value is known (field_), its
+  // column moves to the neighbours' right-hand sides, and with a zero right-hand side and a zero
+  // start it contributes nothing to the residual, so CG takes the steps it took on the interior
+  // unknowns alone.
+  const auto& dirichlet = particles.free_surface;
+  int interior = 0;
+  closed_group_.assign(n, -1);
   for (int a = 0; a < n; ++a) {
-    if (particles.free_surface[a]) continue;
+    if (dirichlet[a]) continue;
     const int r = root(a);
-    closed_group_.push_back(open[r] ? -1 : r);
-    unknown_[a] = unknowns++;
+    if (!open[r]) closed_group_[a] = r;
+    ++interior;
   }
-  report.unknowns = unknowns;
+  report.unknowns = interior;
   any_closed_ = std::any_of(closed_group_.begin(), closed_group_.end(), [](int g) { return g >= 0; });
-  unknown_volume_.resize(unknowns);
-  tie_rhs_.setZero(unknowns);
+  unknown_volume_.resize(n);
+  tie_rhs_.setZero(n);
   std::vector<int> start(n + 1, 0);
   for (int a = 0; a < n; ++a) {
-    int entries = 0;
-    if (unknown_[a] >= 0) {
-      entries = 1;
+    int entries = 1;
+    if (!dirichlet[a])
       for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
         const int b = neighbours.neighbour(p);
-        entries += b < n && unknown_[b] >= 0;
+        entries += b < n && !dirichlet[b];
       }
-    }
     start[a + 1] = start[a] + entries;
   }
   triplets_.resize(start[n]);
-  base_rhs_.resize(unknowns);
-  solution_.resize(unknowns);
-  truncation_.resize(D, unknowns);
+  base_rhs_.resize(n);
+  solution_.resize(n);
+  truncation_.resize(D, n);
 
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
-    const int row = unknown_[a];
-    if (row < 0) continue;
     const Vec<D> ua = u_star.col(a);
     const double rho = particles.density[a];
     double diagonal = 0.0, rhs = 0.0, divergence = 0.0;
@@ -134,33 +136,40 @@ PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const Nei
       const int b = neighbours.neighbour(p);
       const double r2 = neighbours.distance(p) * neighbours.distance(p);
       const double c = normalisation_ * volume[a] * 2.0 * volume[b] * (-neighbours.f(p)) * r2 / (r2 + eps2_);
+      if (b < n) diagonal += c;
+      if (dirichlet[a]) continue;
       truncation += c * neighbours.r(p);
       if (b < n) {
         // Boundary neighbours carry a's own u* in the divergence: their share is the Neumann term.
         divergence += volume[b] * (u_star.col(b) - ua).dot(correction.corrected_gradient(a, p, neighbours));
-        diagonal += c;
-        if (unknown_[b] >= 0)
-          triplets_[t++] = {row, unknown_[b], -c};
+        if (!dirichlet[b])
+          triplets_[t++] = {a, b, -c};
         else
           rhs += c * field_[b];  // known Dirichlet value
       } else {
         rhs += c * walls.pressure_difference(b, a, neighbours.r(p), ua, rho, settings_.gravity, dt, increment);
       }
     }
-    base_rhs_[row] = rhs - volume[a] * rho / dt * divergence;
-    unknown_volume_[row] = volume[a];
-    if (closed_group_[row] >= 0) {
+    unknown_volume_[a] = volume[a];
+    truncation_.col(a) = truncation;
+    if (dirichlet[a]) {
+      base_rhs_[a] = 0.0;
+      solution_[a] = 0.0;
+      triplets_[start[a]] = {a, a, diagonal > 0.0 ? diagonal : 1.0};
+      continue;
+    }
+    base_rhs_[a] = rhs - volume[a] * rho / dt * divergence;
+    if (closed_group_[a] >= 0) {
       const double tie = 1e-6 * diagonal;
       diagonal += tie;
-      tie_rhs_[row] = tie * (increment ? 0.0 : particles.pressure[a]);
+      tie_rhs_[a] = tie * (increment ? 0.0 : particles.pressure[a]);
     }
-    triplets_[start[a]] = {row, row, diagonal};
-    truncation_.col(row) = truncation;
-    solution_[row] = increment ? 0.0 : particles.pressure[a];
+    triplets_[start[a]] = {a, a, diagonal};
+    solution_[a] = increment ? 0.0 : particles.pressure[a];
   }
-  matrix_.resize(unknowns, unknowns);
+  matrix_.resize(n, n);
   matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
-  if (unknowns > 0 && !solver_->compute(matrix_)) {
+  if (interior > 0 && !solver_->compute_same_unknowns(matrix_)) {
     report.converged = false;
     report.residual = std::numeric_limits<double>::quiet_NaN();
     return report;
@@ -169,19 +178,18 @@ PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const Nei
   auto scatter = [&] {
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a)
-      if (unknown_[a] >= 0) field_[a] = solution_[unknown_[a]];
+      if (!dirichlet[a]) field_[a] = solution_[a];
   };
   rhs_ = base_rhs_;
-  const int sweeps = unknowns == 0 ? 0 : settings_.laplacian_correction ? 1 + settings_.laplacian_sweeps : 1;
+  const int sweeps = interior == 0 ? 0 : settings_.laplacian_correction ? 1 + settings_.laplacian_sweeps : 1;
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     if (sweep > 0) {
       // Deferred correction: rhs = base + s_a . grad p_a from the previous sweep.
 #pragma omp parallel for schedule(static)
       for (int a = 0; a < n; ++a) {
-        const int row = unknown_[a];
-        if (row < 0) continue;
-        rhs_[row] = base_rhs_[row] + truncation_.col(row).dot(solved_gradient(a, particles, neighbours, correction,
-                                                                              walls, volume, dt, u_star));
+        if (dirichlet[a]) continue;
+        rhs_[a] = base_rhs_[a] + truncation_.col(a).dot(solved_gradient(a, particles, neighbours, correction, walls,
+                                                                        volume, dt, u_star));
       }
       previous_ = solution_;
     }

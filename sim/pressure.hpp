@@ -80,10 +80,9 @@ class PressureProjection {
   double eps2_;
   double normalisation_;  // laplacian_normalisation() of the kernel
   std::unique_ptr<LinearSolver> solver_;
-  std::vector<int> unknown_;  // fluid particle -> unknown index, -1 for Dirichlet
   bool increment_ = false;
-  // Closed groups (no free-surface particle): per unknown row its group (-1 if open), volume and
-  // the weak tie to the previous pressure.
+  // Closed groups (no free-surface particle): per row (fluid particle) its group (-1 if open or
+  // on the free surface), volume and the weak tie to the previous pressure.
   void make_compatible(Eigen::VectorXd& rhs, int fluid_count);
   std::vector<int> closed_group_;
   bool any_closed_ = false;
@@ -93,7 +92,7 @@ class PressureProjection {
   std::vector<Eigen::Triplet<double>> triplets_;
   SparseMatrix matrix_;
   Eigen::VectorXd rhs_, base_rhs_, solution_, previous_;
-  VecArray<D> truncation_;  // s_a per unknown row
+  VecArray<D> truncation_;  // s_a per row
 };
 
 }  // namespace fibresph

@@ -169,7 +169,9 @@ SolveReport ViscousPredictor<D>::implicit_solve(const ParticleSet<D>& particles,
   matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
   solution_ = Eigen::Map<const Eigen::VectorXd>(particles.velocity.data(), unknowns);
   SolveReport report;
-  if (solver_->compute(matrix_)) report = solver_->solve(rhs_, solution_);
+  // The unknowns are the fluid particles' velocities in particle order, the same every sweep and
+  // step (particles are never reordered or removed while a scene runs).
+  if (solver_->compute_same_unknowns(matrix_)) report = solver_->solve(rhs_, solution_);
   u_star.leftCols(n) = Eigen::Map<const VecArray<D>>(solution_.data(), D, n);
   return report;
 }

@@ -61,6 +61,52 @@ TEST_P(EverySolver, SolvesTheSphLaplacianToItsTolerance) {
   RecordProperty("iterations", cold.iterations);
 }
 
+// The Laplacian with each pair's coefficient scaled by the mean of mu at its two ends, plus a
+// mass diagonal: the implicit viscous system of a Bingham mix, whose mu jumps by orders of
+// magnitude between plug and sheared zone (the mass term small, 1e-3 of a neighbour's weight).
+SparseMatrix variable_coefficient(const SparseMatrix& laplacian, const Eigen::VectorXd& mu) {
+  std::vector<Eigen::Triplet<double>> t;
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(laplacian.rows());
+  for (int j = 0; j < laplacian.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(laplacian, j); it; ++it)
+      if (it.row() != it.col()) {
+        const double c = -it.value() * 0.5 * (mu[it.row()] + mu[it.col()]);
+        t.emplace_back(it.row(), it.col(), -c);
+        diagonal[it.row()] += c;
+      }
+  for (int i = 0; i < laplacian.rows(); ++i) t.emplace_back(i, i, diagonal[i] + 1e-3);
+  SparseMatrix a(laplacian.rows(), laplacian.cols());
+  a.setFromTriplets(t.begin(), t.end());
+  return a;
+}
+
+// Picard sweeps and steps hand a solver matrices with the same unknowns (compute_same_unknowns);
+// whatever it keeps from the earlier ones, each solve must reach the tolerance and the answer,
+// also when the matrix changes by orders of magnitude (amg_pcg then builds its hierarchy again).
+TEST_P(EverySolver, SolvesEveryMatrixOfASequenceWithTheSameUnknowns) {
+  const SparseMatrix laplacian = sph_laplacian(40);
+  const int n = static_cast<int>(laplacian.rows());
+  auto solver = make_linear_solver({GetParam(), 1e-10, 5000});
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  for (int k = 0; k < 8; ++k) {
+    Eigen::VectorXd exact(n);
+    for (int i = 0; i < n; ++i) exact[i] = std::cos(0.07 * i + 0.3 * k) + 0.5;
+    Eigen::VectorXd mu(n);
+    for (int i = 0; i < n; ++i) {
+      mu[i] = 1.0 + 0.1 * std::sin(0.05 * i + k);   // nearby matrices, k = 0..5
+      if (k >= 6 && (i / 40) % 8 < 4 && i % 40 < 30) mu[i] *= 1e6;  // plugs appear: another matrix altogether
+    }
+    const SparseMatrix a = variable_coefficient(laplacian, mu);
+    const Eigen::VectorXd b = a * exact;
+    ASSERT_TRUE(k == 0 ? solver->compute(a) : solver->compute_same_unknowns(a));
+    const SolveReport report = solver->solve(b, x);
+    EXPECT_TRUE(report.converged) << "matrix " << k;
+    EXPECT_LE(report.residual, 1e-9) << "matrix " << k;
+    // With plugs the condition number is about 1e9, and a residual of 1e-10 bounds the error less tightly.
+    EXPECT_LE((x - exact).cwiseAbs().maxCoeff(), (k < 6 ? 1e-5 : 1e-2) * exact.cwiseAbs().maxCoeff()) << "matrix " << k;
+  }
+}
+
 class EveryIterativeSolver : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryIterativeSolver, ATooSmallIterationLimitIsReportedAsNotConverged) {
