@@ -374,7 +374,9 @@ std::vector<Measurement> casting(const Options& options) {
   const std::vector<Variant> variants = {
       {"default", {}},
       {"morris", {"viscosity.stress_form_weight=0"}},
-      {"penalty", {"fibres.constraint=penalty"}},
+      // The paper's iterated penalty forces re-solve the step until every fibre holds its length:
+      // 10 times the defaults' wall time at r0 = 10 mm (session 12), so not run finer.
+      {"penalty", {"fibres.constraint=penalty"}, false, 0.0075},
       {"amg_pcg", {"pressure.solver=amg_pcg", "viscosity.solver=amg_pcg"}},
       // A short time.end: the scene check refuses an explicit run of more than 1e9 steps.
       {"explicit", {"viscosity.scheme=explicit", "time.end=1e-4"}, true}};
