@@ -1,7 +1,8 @@
 #pragma once
 // Binary checkpoints of a running simulation (DIR/checkpoint/), from which `fibresph resume`
 // continues exactly as the run would have gone on: the whole particle set and the time loop's
-// state (sim/simulation.hpp SimulationState). A checkpoint is written atomically and carries a
+// state (sim/simulation.hpp SimulationState). Not the solvers' state: amg_pcg's kept multigrid
+// hierarchy is built afresh, so such a run resumes to the solver tolerance. A checkpoint is written atomically and carries a
 // format version and a CRC-32 of its contents, so that a truncated, corrupted or foreign file is
 // refused with the reason, and the previous good checkpoint is used instead.
 #include <filesystem>
