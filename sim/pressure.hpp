@@ -2,9 +2,11 @@
 // Pressure projection, paper eqs. 9-10.
 //   PPE (eq. 9):  lap p_a = rho_a / dt  div u*_a,  with the Shao & Lo (2003) Laplacian
 //     lap p_a = sum_b 2 V_b (p_a - p_b) (r_ab . grad_a W_ab) / (r_ab^2 + 0.01 h^2),
-//   p = 0 on free-surface particles (Dirichlet), wall ghosts from WallModel (Neumann). Unknowns are
-//   the fluid particles off the surface; rows are scaled by V_a so the matrix is symmetric positive
-//   definite. A scene with no free surface (a closed or periodic box) pins one particle to p = 0.
+//   p = 0 on free-surface particles (Dirichlet), wall ghosts from WallModel (Neumann). The system
+//   has a row per fluid particle, a free-surface one decoupled (its value known), so that its
+//   unknowns stay the same from step to step; rows are scaled by V_a so the matrix is symmetric
+//   positive definite. A group of particles with no free surface (a closed or periodic box) gets a
+//   compatible right-hand side and a weak tie to its previous pressure (PressureProjection::solve).
 //   Where the support is truncated (near the free surface) that Laplacian is not exact for linear
 //   fields, which lifts the surface of a tank at rest. The consistent form (Fatehi & Manzari 2011)
 //     lap p_a = sum_b c_ab (p_a - p_b - r_ab . grad p_a),  c_ab = 2 V_b (-r_ab . grad_a W_ab) / (r^2 + eps^2)
