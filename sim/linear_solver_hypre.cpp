@@ -74,7 +74,7 @@ class HypreAmgPcgSolver final : public LinearSolver {
       return report;
     }
     const int fresh = fresh_iterations_.empty() ? 0 : fresh_iterations_[std::min<std::size_t>(place, fresh_iterations_.size() - 1)];
-    const Eigen::VectorXd guess = x;
+    guess_ = x;  // storage kept from solve to solve: no allocation in the step
     report = pcg_solve(b, x, std::min(settings_.max_iterations, 2 * fresh + 10));
     if (report.converged) {
       extra_iterations_ += std::max(0, report.iterations - fresh);
@@ -87,7 +87,7 @@ class HypreAmgPcgSolver final : public LinearSolver {
     create_solvers();
     set_up_multigrid();
     built_for_this_matrix_ = true;
-    x = guess;
+    x = guess_;
     report = pcg_solve(b, x, settings_.max_iterations);
     fresh_iterations_.assign(place + 1, report.iterations);
     report.iterations += stale_iterations;
@@ -224,6 +224,7 @@ class HypreAmgPcgSolver final : public LinearSolver {
   HYPRE_BigInt n_ = 0;
   std::vector<HYPRE_BigInt> rows_, columns_;
   std::vector<HYPRE_Int> sizes_;
+  Eigen::VectorXd guess_;  // a kept-hierarchy solve's start, for its repeat after a rebuild
   HYPRE_IJMatrix ij_matrix_ = nullptr;   // the current matrix, CG's operator
   HYPRE_IJMatrix amg_matrix_ = nullptr;  // the matrix the kept hierarchy was built for
   HYPRE_ParCSRMatrix parcsr_ = nullptr;
