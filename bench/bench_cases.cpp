@@ -6,12 +6,15 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <stdexcept>
 #include <cmath>
 #include <fstream>
 #include <memory>
 #include <type_traits>
 
 #include "casting_history.hpp"
+#include "saved_reference.hpp"
 #include "postproc/casting_metrics.hpp"
 #include "postproc/poiseuille_reference.hpp"
 #include "postproc/surge_front.hpp"
@@ -177,6 +180,40 @@ long explicit_steps(const Options& options, long fallback) {
   return options.explicit_steps > 0 ? options.explicit_steps : options.smallest ? fallback / 10 : fallback;
 }
 
+// A saved reference's cost as the reference row, its note saying where it came from.
+void read_saved_cost(const SavedReference& saved, const std::string& file, Measurement& row) {
+  const Measurement base = row;
+  row = saved.cost;
+  row.case_name = base.case_name;
+  row.variant = base.variant;
+  row.level = base.level;
+  row.error_name = base.error_name;
+  row.error2_name = base.error2_name;
+  row.reference = true;
+  row.note = "saved reference " + file + " (" + saved.provenance + "; " + saved.cost.note + ")";
+}
+
+// Writes the case's reference to --save-references DIR, named by case and r0; one read from a
+// saved file is written as it was read (its provenance is the bench run that measured it).
+void save_if_asked(const Options& options, double r0, const SavedReference& saved) {
+  if (options.save_references.empty()) return;
+  const auto file = std::filesystem::path(options.save_references) / reference_file_name(saved.case_name, r0);
+  save_reference(file, saved);
+  std::printf("saved the %s reference in %s\n", saved.case_name.c_str(), file.c_str());
+}
+
+// A reference measured in this bench run (or read from a run folder), as a saved reference.
+SavedReference measured_reference(const Options& options, const std::string& case_name, const nlohmann::json& scene,
+                                  const Measurement& row, const nlohmann::json& result) {
+  SavedReference saved;
+  saved.case_name = case_name;
+  saved.scene = scene;
+  saved.cost = row;
+  saved.result = result;
+  saved.provenance = options.provenance;
+  return saved;
+}
+
 // --- Bingham plane Poiseuille --------------------------------------------------------------------
 
 double l2_error(const ParticleSet<2>& q, const postproc::BinghamPoiseuille& ref) {
@@ -340,8 +377,7 @@ struct CastObserver : SimulationObserver<2> {
 };
 
 // The casting as `fibresph run` runs it, until the mix comes to rest (or time.end); timed by `meter`.
-CastingHistory cast(const std::vector<std::string>& overrides, Meter& meter, Measurement& m) {
-  const io::Scene scene = io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), overrides);
+CastingHistory cast(const io::Scene& scene, Meter& meter, Measurement& m) {
   auto setup = io::make_setup<2>(scene);
   Simulation<2> sim(setup.settings, geometry::seed_particles(setup.seeding));
   const postproc::CastingMetrics metrics(setup.seeding.casting, setup.seeding.r0, setup.seeding.layers,
@@ -382,17 +418,39 @@ std::vector<Measurement> casting(const Options& options) {
       {"explicit", {"viscosity.scheme=explicit", "time.end=1e-4"}, true}};
   const int threads = *std::max_element(options.threads.begin(), options.threads.end());
   Measurement ref_row = reference_row("casting", "fill fraction vs t", "<|e_x|> at the end", reference_r0);
-  const std::vector<std::string> ref_overrides = {"resolution.r0=" + std::to_string(reference_r0)};
+  const io::Scene ref_scene =
+      io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), {"resolution.r0=" + std::to_string(reference_r0)});
   CastingHistory ref;
-  if (!options.reference_run.empty()) {
-    ref = read_casting_run(options.reference_run,
-                           io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), ref_overrides),
-                           ref_row);
+  SavedReference saved;
+  const auto source = options.references.find("casting");
+  if (source != options.references.end() && !std::filesystem::is_directory(source->second)) {
+    saved = load_reference(source->second, "casting", ref_scene.resolved);
+    read_saved_cost(saved, source->second, ref_row);
+    try {
+      ref.time = saved.result.at("time").get<std::vector<double>>();
+      ref.fill = saved.result.at("fill").get<std::vector<double>>();
+      // NaN (no fibre in the mould) is written as null
+      const auto& orientation = saved.result.at("orientation_x");
+      ref.orientation_x = orientation.is_null() ? std::nan("") : orientation.get<double>();
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error("reference '" + source->second + "': result is incomplete: " + e.what());
+    }
+    if (ref.time.empty() || ref.time.size() != ref.fill.size())
+      throw std::runtime_error("reference '" + source->second + "': result.time and result.fill must be of equal, non-zero length");
   } else {
-    Meter ref_meter(threads);
-    ref = cast(ref_overrides, ref_meter, ref_row);
-    ref_row.note = "default settings";
+    nlohmann::json resolved = ref_scene.resolved;
+    if (source != options.references.end()) {
+      ref = read_casting_run(source->second, ref_scene, ref_row);
+      resolved = io::load_run_scene((std::filesystem::path(source->second) / "scene.json").string()).resolved;
+    } else {
+      Meter ref_meter(threads);
+      ref = cast(ref_scene, ref_meter, ref_row);
+      ref_row.note = "default settings";
+    }
+    saved = measured_reference(options, "casting", resolved, ref_row,
+                               {{"time", ref.time}, {"fill", ref.fill}, {"orientation_x", ref.orientation_x}});
   }
+  save_if_asked(options, reference_r0, saved);
   if (options.report) options.report(ref_row);
   std::vector<Measurement> rows{ref_row};
   const auto measured = sweep("casting", options, variants, levels, [&](const Variant& variant, double r0, int t) {
@@ -415,7 +473,8 @@ std::vector<Measurement> casting(const Options& options) {
       return m;
     }
     Meter meter(t);
-    const CastingHistory run = cast(overrides, meter, m);
+    const CastingHistory run =
+        cast(io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), overrides), meter, m);
     m.error = fill_difference(run, ref);
     m.error2 = std::abs(run.orientation_x - ref.orientation_x) / ref.orientation_x;
     return m;
@@ -458,9 +517,28 @@ std::vector<Measurement> peer_dam_break(const Options& options) {
   const double reference_r0 = reference_level(options, levels);
   const int threads = *std::max_element(options.threads.begin(), options.threads.end());
   Measurement ref_row = reference_row("peer_dam_break", "front arrival at the far wall", "run-up at 1 s", reference_r0);
-  Meter ref_meter(threads);
-  const PeerResult ref = peer_run({"pressure.solver=amg_pcg"}, reference_r0, ref_meter, ref_row);
-  ref_row.note = "default settings with amg_pcg";
+  const std::vector<std::string> ref_overrides = {"pressure.solver=amg_pcg"};
+  const io::Scene ref_scene = io::load_scene(testing::example_path("dam_break_peer_2d.json"),
+                                             joined({"resolution.r0=" + std::to_string(reference_r0)}, ref_overrides));
+  PeerResult ref;
+  SavedReference saved;
+  if (const auto source = options.references.find("peer_dam_break"); source != options.references.end()) {
+    saved = load_reference(source->second, "peer_dam_break", ref_scene.resolved);
+    read_saved_cost(saved, source->second, ref_row);
+    try {
+      ref.arrival = saved.result.at("arrival").get<double>();
+      ref.run_up = saved.result.at("run_up").get<double>();
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error("reference '" + source->second + "': result is incomplete: " + e.what());
+    }
+  } else {
+    Meter ref_meter(threads);
+    ref = peer_run(ref_overrides, reference_r0, ref_meter, ref_row);
+    ref_row.note = "default settings with amg_pcg";
+    saved = measured_reference(options, "peer_dam_break", ref_scene.resolved, ref_row,
+                               {{"arrival", ref.arrival}, {"run_up", ref.run_up}});
+  }
+  save_if_asked(options, reference_r0, saved);
   if (options.report) options.report(ref_row);
   std::vector<Measurement> rows{ref_row};
   const std::vector<Variant> variants = {

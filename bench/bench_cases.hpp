@@ -3,6 +3,7 @@
 // 2 apart in r0) and its variants, at every thread count asked for, and returns one Measurement per
 // run, its reference run included.
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,9 +18,14 @@ struct Options {
   long explicit_steps = 0;            // steps of an extrapolated explicit run; 0 = the case's default
   std::vector<double> levels;         // r0 of the levels of the cases swept in r0 (empty: the case's)
   double reference_r0 = 0.0;          // r0 of their reference run; 0 = half the finest level
-  // casting: a finished `fibresph run` folder of the case's scene at the reference r0, read as its
-  // reference instead of running it (empty: run it here).
-  std::string reference_run;
+  // Each case's reference, by case name, read instead of running it: a saved reference file
+  // (bench/saved_reference), or for the casting a finished `fibresph run` folder of its scene at
+  // the reference r0. A case not named here runs its reference.
+  std::map<std::string, std::string> references;
+  // Where each case writes its reference as a saved reference file (empty: nowhere), and the
+  // commit, machine and date written into it.
+  std::string save_references;
+  std::string provenance;
   std::function<void(const Measurement&)> report;  // called after each run, for live output
 };
 

@@ -4,13 +4,16 @@
 // per case of error against wall time, and (with --markdown) the tables into docs/benchmarks.md.
 //
 //   fibresph-bench [--cases NAME,...] [--variants NAME,...] [--threads N,...] [--smallest]
-//                  [--explicit-steps N] [--levels R0,...] [--reference R0] [--reference-run DIR]
-//                  [--csv FILE] [--plots PREFIX] [--markdown FILE] [--list]
+//                  [--explicit-steps N] [--levels R0,...] [--reference R0] [--reference-run PATH]...
+//                  [--save-references DIR] [--csv FILE] [--plots PREFIX] [--markdown FILE] [--list]
 // --levels and --reference set the r0 of the cases swept in r0 (dam_break, casting, peer_dam_break, scaling).
-// --reference-run DIR takes the casting's reference from a finished `fibresph run` folder of its
-// scene at the reference r0 (run, and resumed if need be, outside the bench) instead of running it.
+// --reference-run PATH takes a case's reference instead of running it: from a saved reference file
+// (bench/references/, written by --save-references DIR) of the case it names, or for the casting
+// from a finished `fibresph run` folder of its scene at the reference r0 (run, and resumed if need
+// be, outside the bench). Repeat it for several cases.
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,6 +24,7 @@
 
 #include "bench_cases.hpp"
 #include "bench_report.hpp"
+#include "saved_reference.hpp"
 #include "postproc/private_x_server.hpp"
 
 using namespace fibresph;
@@ -41,8 +45,8 @@ std::vector<std::string> split(const std::string& list) {
   std::fprintf(stderr,
                "fibresph-bench: %s\n"
                "usage: fibresph-bench [--cases NAME,...] [--variants NAME,...] [--threads N,...] [--smallest]\n"
-               "                      [--explicit-steps N] [--levels R0,...] [--reference R0] [--reference-run DIR]\n"
-               "                      [--csv FILE] [--plots PREFIX] [--markdown FILE] [--list]\n",
+               "                      [--explicit-steps N] [--levels R0,...] [--reference R0] [--reference-run PATH]...\n"
+               "                      [--save-references DIR] [--csv FILE] [--plots PREFIX] [--markdown FILE] [--list]\n",
                problem.c_str());
   std::exit(2);
 }
@@ -72,7 +76,7 @@ int positive_integer(const std::string& text, const std::string& option) {
 int main(int argc, char** argv) {
   bench::Options options;
   options.threads = {omp_get_max_threads()};
-  std::vector<std::string> names;
+  std::vector<std::string> names, reference_paths;
   std::string csv = "bench.csv", plots = "bench-", markdown_file;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -96,7 +100,9 @@ int main(int argc, char** argv) {
     } else if (a == "--reference" && has_value) {
       options.reference_r0 = positive_number(argv[++i], "--reference");
     } else if (a == "--reference-run" && has_value) {
-      options.reference_run = argv[++i];
+      reference_paths.push_back(argv[++i]);
+    } else if (a == "--save-references" && has_value) {
+      options.save_references = argv[++i];
     } else if (a == "--csv" && has_value) {
       csv = argv[++i];
     } else if (a == "--plots" && has_value) {
@@ -116,7 +122,22 @@ int main(int argc, char** argv) {
     for (const auto& c : bench::cases()) known = known || c.name == n;
     if (!known) usage("unknown case '" + n + "' (--list shows them)");
   }
+  // Each reference is claimed by the case it is for, before anything is run: a reference for a
+  // case not run, or two for one case, is a mistake on the command line.
+  for (const auto& path : reference_paths) {
+    std::string case_name;
+    try {
+      case_name = bench::reference_case(path);
+    } catch (const std::exception& e) {
+      usage(e.what());
+    }
+    const bool chosen_case = std::any_of(chosen.begin(), chosen.end(), [&](const bench::Case& c) { return c.name == case_name; });
+    if (!chosen_case) usage("--reference-run " + path + " is for case '" + case_name + "', which is not run (--cases)");
+    if (!options.references.emplace(case_name, path).second)
+      usage("two references for case '" + case_name + "': " + options.references[case_name] + " and " + path);
+  }
   const auto context = bench::current_context(argc, argv);
+  options.provenance = "fibresph-bench at commit " + context.commit + " on " + context.machine + ", " + context.date;
   std::printf("fibresph-bench on %s, commit %s, %s\n", context.machine.c_str(), context.commit.c_str(),
               context.date.c_str());
   bench::print_header();

@@ -7,6 +7,7 @@
 
 #include "io/checkpoint.hpp"
 #include "io/run_folder.hpp"
+#include "saved_reference.hpp"
 
 namespace fibresph::bench {
 
@@ -28,18 +29,6 @@ double mould_orientation_x(const ParticleSet<2>& q, const Domain<2>& domain) {
 
 namespace {
 
-// JSON pointers of the keys where the run's resolved scene differs from the expected one. The
-// solvers only change how exactly the same equations are solved, not the reference's physics.
-std::vector<std::string> differing_keys(const nlohmann::json& run, const nlohmann::json& expected) {
-  std::vector<std::string> keys;
-  for (const auto& change : nlohmann::json::diff(expected, run)) {
-    const std::string key = change.at("path").get<std::string>();
-    if (key == "/pressure/solver" || key == "/viscosity/solver") continue;
-    keys.push_back(key);
-  }
-  return keys;
-}
-
 std::string number(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.6g", value);
@@ -56,13 +45,7 @@ CastingHistory read_casting_run(const fs::path& dir, const io::Scene& expected, 
   if (scene.name != expected.name)
     throw std::runtime_error("reference run '" + scene_file.string() + "': scene '" + scene.name + "', not '" +
                              expected.name + "'");
-  if (const auto keys = differing_keys(scene.resolved, expected.resolved); !keys.empty()) {
-    std::string list;
-    for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
-    throw std::runtime_error("reference run '" + scene_file.string() + "' differs from the reference's scene in " +
-                             list + " (only pressure.solver and viscosity.solver may differ; resolution.r0 must be the reference's, " +
-                             expected.resolved["resolution"]["r0"].dump() + " m)");
-  }
+  check_reference_scene(scene_file.string(), scene.resolved, expected.resolved);
   const auto setup = io::make_setup<2>(scene);
 
   const fs::path metrics_file = dir / "metrics.csv";

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # fibresph-bench --reference-run: the casting's reference read from a finished `fibresph run`
-# folder. A folder run with the level's own settings must give the level an error of zero (the
-# bench's run and the folder's are the same run), and a folder of another r0, a stopped run and
-# no run folder at all are refused with a message naming the folder, before anything is run.
+# folder, and a reference saved by --save-references read back from its file. A reference run
+# with the level's own settings must give the level an error of zero (the bench's run and the
+# reference are the same run), whether read from the folder or from the saved file; the peers' dam
+# break's saved reference likewise. A folder or file of another r0, a stopped run, a file of
+# another case, a file that is not JSON and no folder or file at all are refused with a message
+# naming the folder or file, before anything is run.
 # Usage: bench_reference_run.sh FIBRESPH FIBRESPH_BENCH SOURCE_DIR
 set -euo pipefail
 fibresph=$1
@@ -14,11 +17,25 @@ trap 'rm -rf "$dir"' EXIT
 run_bench() {
   "$bench" --cases casting --variants default --threads 1 --levels 0.01 --csv "$dir/bench.csv" --plots "$dir/plot-" "$@"
 }
-run_bench --reference 0.01 --reference-run "$dir/ref" > "$dir/out.txt"
-# The default row's errors (columns 17 and 19: fill fraction and <|e_x|>) are round-off.
-awk -F, '$1 == "casting" && $3 == "default" { found = 1; if ($17 + 0 > 1e-9 || $19 + 0 > 1e-9) exit 1 }
-         END { if (!found) exit 1 }' "$dir/bench.csv"
+# The row of `variant` in the case's CSV has errors (columns 17 and 19) of round-off.
+errors_are_round_off() {
+  awk -F, -v c="$1" -v v="$2" '$1 == c && $3 == v { found = 1; if ($17 + 0 > 1e-9 || $19 + 0 > 1e-9) exit 1 }
+                                END { if (!found) exit 1 }' "$dir/bench.csv"
+}
+run_bench --reference 0.01 --reference-run "$dir/ref" --save-references "$dir/saved" > "$dir/out.txt"
+errors_are_round_off casting default
 grep -q 'read from the run folder' "$dir/out.txt"
+saved=$dir/saved/casting_r0_10mm.json
+grep -q '"fibresph_bench_reference": 1' "$saved"
+run_bench --reference 0.01 --reference-run "$saved" > "$dir/out.txt"
+errors_are_round_off casting default
+grep -q "saved reference $saved" "$dir/out.txt"
+# The peers' dam break: its reference saved, then read back (the amg_pcg variant is the reference's settings).
+"$bench" --cases peer_dam_break --variants amg_pcg --threads 1 --levels 0.0948 --reference 0.0948 \
+  --csv "$dir/bench.csv" --plots "$dir/plot-" --save-references "$dir/saved" > "$dir/out.txt"
+"$bench" --cases peer_dam_break --variants amg_pcg --threads 1 --levels 0.0948 --reference 0.0948 \
+  --csv "$dir/bench.csv" --plots "$dir/plot-" --reference-run "$dir/saved/peer_dam_break_r0_94.8mm.json" > "$dir/out.txt"
+errors_are_round_off peer_dam_break amg_pcg
 expect_refused() {
   local pattern=$1
   shift
@@ -29,7 +46,14 @@ expect_refused() {
   grep -q "$pattern" "$dir/err.txt" || { echo "no '$pattern' in:"; cat "$dir/err.txt"; exit 1; }
 }
 expect_refused "differs from the reference's scene in /resolution/r0" --reference 0.005 --reference-run "$dir/ref"
-expect_refused "is not a run folder" --reference 0.01 --reference-run "$dir/none"
+expect_refused "differs from the reference's scene in /resolution/r0" --reference 0.005 --reference-run "$saved"
+expect_refused "is neither a run folder nor a saved reference file" --reference 0.01 --reference-run "$dir/none"
+mkdir "$dir/empty"
+expect_refused "is not a run folder" --reference 0.01 --reference-run "$dir/empty"
+sed 's/"case": "casting"/"case": "peer_dam_break"/' "$saved" > "$dir/other_case.json"
+expect_refused "is for case 'peer_dam_break', which is not run" --reference 0.01 --reference-run "$dir/other_case.json"
+head -c 200 "$saved" > "$dir/truncated.json"
+expect_refused "is not a saved reference\|is not JSON" --reference 0.01 --reference-run "$dir/truncated.json"
 # A run stopped by a signal (SIGTERM writes its checkpoint) has not finished.
 timeout -s TERM 4 "$fibresph" run "$scene" --out "$dir/stopped" --threads 1 --quiet --set resolution.r0=0.01 || true
 expect_refused "has not finished" --reference 0.01 --reference-run "$dir/stopped"
