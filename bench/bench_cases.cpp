@@ -10,7 +10,9 @@
 #include <stdexcept>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <memory>
+#include <set>
 #include <type_traits>
 
 #include "casting_history.hpp"
@@ -69,6 +71,20 @@ double peak_memory_mb() {
   return std::nan("");
 }
 
+// A run measured over its first steps (the explicit scheme's), extrapolated to `simulated`
+// seconds: steps from the mean dt reached, wall time from the cost per step.
+void extrapolate(Measurement& m, double simulated) {
+  const long measured = m.steps;
+  const double cost_per_step = m.wall_seconds / std::max<long>(measured, 1);
+  m.steps = static_cast<long>(std::ceil(simulated / m.mean_dt));
+  m.simulated = simulated;
+  m.wall_seconds = cost_per_step * m.steps;
+  m.extrapolated = true;
+  char note[96];
+  std::snprintf(note, sizeof note, "%ld steps measured, dt %.3g s", measured, m.mean_dt);
+  m.note = note;
+}
+
 // Counts what a run costs: steps, solver iterations, wall time and peak memory, at a thread count.
 class Meter {
  public:
@@ -108,17 +124,10 @@ class Meter {
   }
 
   // The explicit scheme's run, measured over its first steps and extrapolated to `simulated`
-  // seconds: steps from the mean dt reached, wall time from the cost per step.
+  // seconds (extrapolate below).
   void finish_extrapolated(Measurement& m, int particles, double measured_time, double simulated) const {
     finish(m, particles, measured_time);
-    const double cost_per_step = m.wall_seconds / std::max<long>(steps_, 1);
-    m.steps = static_cast<long>(std::ceil(simulated / m.mean_dt));
-    m.simulated = simulated;
-    m.wall_seconds = cost_per_step * m.steps;
-    m.extrapolated = true;
-    char note[96];
-    std::snprintf(note, sizeof note, "%ld steps measured, dt %.3g s", steps_, m.mean_dt);
-    m.note = note;
+    extrapolate(m, simulated);
   }
 
  private:
@@ -421,38 +430,60 @@ std::vector<Measurement> casting(const Options& options) {
   const io::Scene ref_scene =
       io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), {"resolution.r0=" + std::to_string(reference_r0)});
   CastingHistory ref;
-  SavedReference saved;
   const auto source = options.references.find("casting");
-  if (source != options.references.end() && !std::filesystem::is_directory(source->second)) {
-    saved = load_reference(source->second, "casting", ref_scene.resolved);
-    read_saved_cost(saved, source->second, ref_row);
-    try {
-      ref.time = saved.result.at("time").get<std::vector<double>>();
-      ref.fill = saved.result.at("fill").get<std::vector<double>>();
-      // NaN (no fibre in the mould) is written as null
-      const auto& orientation = saved.result.at("orientation_x");
-      ref.orientation_x = orientation.is_null() ? std::nan("") : orientation.get<double>();
-    } catch (const nlohmann::json::exception& e) {
-      throw std::runtime_error("reference '" + source->second + "': result is incomplete: " + e.what());
-    }
-    if (ref.time.empty() || ref.time.size() != ref.fill.size())
-      throw std::runtime_error("reference '" + source->second + "': result.time and result.fill must be of equal, non-zero length");
-  } else {
-    nlohmann::json resolved = ref_scene.resolved;
-    if (source != options.references.end()) {
-      ref = read_casting_run(source->second, ref_scene, ref_row);
-      resolved = io::load_run_scene((std::filesystem::path(source->second) / "scene.json").string()).resolved;
+  const bool from_folder = source != options.references.end() && std::filesystem::is_directory(source->second);
+  // With --wait-for-reference a run folder is read after the sweep, so that the folder's run
+  // (hours) and the sweep go on side by side; its scene is checked before anything is run.
+  const bool after_sweep = from_folder && options.wait_for_reference;
+  if (after_sweep)
+    check_reference_scene(source->second,
+                          io::load_run_scene((std::filesystem::path(source->second) / "scene.json").string()).resolved,
+                          ref_scene.resolved);
+  auto obtain_reference = [&] {
+    SavedReference saved;
+    if (source != options.references.end() && !from_folder) {
+      saved = load_reference(source->second, "casting", ref_scene.resolved);
+      read_saved_cost(saved, source->second, ref_row);
+      try {
+        ref.time = saved.result.at("time").get<std::vector<double>>();
+        ref.fill = saved.result.at("fill").get<std::vector<double>>();
+        // NaN (no fibre in the mould) is written as null
+        const auto& orientation = saved.result.at("orientation_x");
+        ref.orientation_x = orientation.is_null() ? std::nan("") : orientation.get<double>();
+      } catch (const nlohmann::json::exception& e) {
+        throw std::runtime_error("reference '" + source->second + "': result is incomplete: " + e.what());
+      }
+      if (ref.time.empty() || ref.time.size() != ref.fill.size())
+        throw std::runtime_error("reference '" + source->second + "': result.time and result.fill must be of equal, non-zero length");
     } else {
-      Meter ref_meter(threads);
-      ref = cast(ref_scene, ref_meter, ref_row);
-      ref_row.note = "default settings";
+      nlohmann::json resolved = ref_scene.resolved;
+      if (from_folder) {
+        if (after_sweep)
+          wait_for_casting_run(source->second, ref_scene, [](const std::string& text) {
+            std::printf("%s\n", text.c_str());
+            std::fflush(stdout);
+          });
+        ref = read_casting_run(source->second, ref_scene, ref_row);
+        resolved = io::load_run_scene((std::filesystem::path(source->second) / "scene.json").string()).resolved;
+      } else {
+        Meter ref_meter(threads);
+        ref = cast(ref_scene, ref_meter, ref_row);
+        ref_row.note = "default settings";
+      }
+      saved = measured_reference(options, "casting", resolved, ref_row,
+                                 {{"time", ref.time}, {"fill", ref.fill}, {"orientation_x", ref.orientation_x}});
     }
-    saved = measured_reference(options, "casting", resolved, ref_row,
-                               {{"time", ref.time}, {"fill", ref.fill}, {"orientation_x", ref.orientation_x}});
-  }
-  save_if_asked(options, reference_r0, saved);
-  if (options.report) options.report(ref_row);
-  std::vector<Measurement> rows{ref_row};
+    save_if_asked(options, reference_r0, saved);
+    if (options.report) options.report(ref_row);
+  };
+  if (!after_sweep) obtain_reference();
+  // Each run's history (or, for the explicit scheme, that it is to be extrapolated), by variant,
+  // level and threads: the errors are taken once the reference is there.
+  auto key = [](const std::string& variant, const std::string& level, int threads) {
+    return variant + "|" + level + "|" + std::to_string(threads);
+  };
+  std::map<std::string, CastingHistory> histories;
+  std::set<std::string> extrapolated;
   const auto measured = sweep("casting", options, variants, levels, [&](const Variant& variant, double r0, int t) {
     Measurement m;
     m.case_name = "casting";
@@ -468,18 +499,28 @@ std::vector<Measurement> casting(const Options& options) {
       Simulation<2> sim(setup.settings, geometry::seed_particles(setup.seeding));
       Meter meter(t);
       for (long s = explicit_steps(options, 2000); s > 0; --s) meter.step(sim, 1.0);
-      meter.finish_extrapolated(m, sim.particles().fluid_count, sim.time(), ref.time.back());
-      m.note += ", extrapolated to the reference's filling time; error not measured";
+      meter.finish(m, sim.particles().fluid_count, sim.time());
+      extrapolated.insert(key(variant.name, m.level, t));
       return m;
     }
     Meter meter(t);
-    const CastingHistory run =
+    histories[key(variant.name, m.level, t)] =
         cast(io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), overrides), meter, m);
-    m.error = fill_difference(run, ref);
-    m.error2 = std::abs(run.orientation_x - ref.orientation_x) / ref.orientation_x;
     return m;
   });
-  rows.insert(rows.end(), measured.begin(), measured.end());
+  if (after_sweep) obtain_reference();
+  std::vector<Measurement> rows{ref_row};
+  for (Measurement m : measured) {
+    const std::string k = key(m.variant, m.level, m.threads);
+    if (extrapolated.count(k)) {
+      extrapolate(m, ref.time.back());
+      m.note += ", extrapolated to the reference's filling time; error not measured";
+    } else if (const auto h = histories.find(k); h != histories.end()) {
+      m.error = fill_difference(h->second, ref);
+      m.error2 = std::abs(h->second.orientation_x - ref.orientation_x) / ref.orientation_x;
+    }
+    rows.push_back(m);
+  }
   return rows;
 }
 

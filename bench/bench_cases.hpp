@@ -22,6 +22,9 @@ struct Options {
   // (bench/saved_reference), or for the casting a finished `fibresph run` folder of its scene at
   // the reference r0. A case not named here runs its reference.
   std::map<std::string, std::string> references;
+  // The casting's run folder may still be running: the sweep goes first, then the bench waits
+  // for the run to finish (and gives up when it makes no progress for 10 minutes).
+  bool wait_for_reference = false;
   // Where each case writes its reference as a saved reference file (empty: nowhere), and the
   // commit, machine and date written into it.
   std::string save_references;

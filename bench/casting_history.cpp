@@ -1,6 +1,8 @@
 #include "casting_history.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -95,6 +97,34 @@ CastingHistory read_casting_run(const fs::path& dir, const io::Scene& expected, 
                   : ", viscosity.solver=" + scene.resolved["viscosity"]["solver"].get<std::string>()) +
              "; wall time as the run recorded it, output included; threads not recorded)";
   return history;
+}
+
+void wait_for_casting_run(const fs::path& dir, const io::Scene& expected,
+                          const std::function<void(const std::string&)>& say) {
+  using namespace std::chrono_literals;
+  const auto stalled_after = 10min;
+  auto last_said = std::chrono::steady_clock::now() - 1h;
+  for (;;) {
+    std::string why;
+    try {
+      Measurement unused;
+      read_casting_run(dir, expected, unused);
+      return;
+    } catch (const std::exception& e) {
+      why = e.what();  // not finished yet, or caught between two writes of the run
+    }
+    const fs::path metrics = dir / "metrics.csv";
+    std::error_code error;
+    const auto written = fs::last_write_time(metrics, error);
+    if (error || fs::file_time_type::clock::now() - written > stalled_after)
+      throw std::runtime_error("reference run '" + dir.string() + "' has made no progress for 10 minutes (" +
+                               metrics.string() + " unchanged); " + why);
+    if (std::chrono::steady_clock::now() - last_said >= stalled_after) {
+      say("waiting for the reference run: " + why);
+      last_said = std::chrono::steady_clock::now();
+    }
+    std::this_thread::sleep_for(5s);
+  }
 }
 
 }  // namespace fibresph::bench

@@ -5,6 +5,8 @@
 // of stepping) can be run once, resumed across sessions with `fibresph resume`, and reused.
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "measurement.hpp"
@@ -28,5 +30,11 @@ double mould_orientation_x(const ParticleSet<2>& particles, const Domain<2>& dom
 // no run folder, another scene, a scene key that differs from `expected` other than the solvers
 // (pressure.solver, viscosity.solver), a run that did not finish (stopped or still running).
 CastingHistory read_casting_run(const std::filesystem::path& dir, const io::Scene& expected, Measurement& row);
+
+// Waits until the run in folder `dir` has finished (read_casting_run would take it), polling it
+// every 5 s and telling `say` its progress every 10 minutes. Throws std::runtime_error naming the
+// folder when its metrics.csv has not grown for 10 minutes (the run was stopped or killed).
+void wait_for_casting_run(const std::filesystem::path& dir, const io::Scene& expected,
+                          const std::function<void(const std::string&)>& say);
 
 }  // namespace fibresph::bench

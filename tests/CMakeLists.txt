@@ -37,11 +37,13 @@ add_dependencies(test_postproc fibresph)
 add_test(NAME Bench.SmallestSuiteWritesItsTablesAndPlots
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_smallest.sh $<TARGET_FILE:fibresph-bench>)
 set_tests_properties(Bench.SmallestSuiteWritesItsTablesAndPlots PROPERTIES LABELS unit ENVIRONMENT "OMP_NUM_THREADS=1")
-# The casting's reference read from a run folder (about 45 s: two castings at r0 = 10 mm).
+# The casting's reference read from a run folder, from a saved file and from a run still running
+# (--wait-for-reference), and the peers' dam break's saved one (about 90 s: six castings at r0 = 10 mm).
 add_test(NAME Bench.ReferenceFromARunFolderOrASavedFile
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_reference_run.sh $<TARGET_FILE:fibresph> $<TARGET_FILE:fibresph-bench>
                  ${PROJECT_SOURCE_DIR})
-set_tests_properties(Bench.ReferenceFromARunFolderOrASavedFile PROPERTIES LABELS validation ENVIRONMENT "OMP_NUM_THREADS=1")
+set_tests_properties(Bench.ReferenceFromARunFolderOrASavedFile PROPERTIES LABELS validation TIMEOUT 900
+                     ENVIRONMENT "OMP_NUM_THREADS=1")
 
 # ParaView (pvbatch with its Python modules; ../shared/TOOLCHAIN.md) opens a run with
 # postproc/paraview/open_run.py. Registered only where both are installed: Debian's paraview

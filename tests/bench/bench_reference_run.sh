@@ -3,7 +3,8 @@
 # folder, and a reference saved by --save-references read back from its file. A reference run
 # with the level's own settings must give the level an error of zero (the bench's run and the
 # reference are the same run), whether read from the folder or from the saved file; the peers' dam
-# break's saved reference likewise. A folder or file of another r0, a stopped run, a file of
+# break's saved reference likewise; and a reference run that is still running when the bench
+# starts, with --wait-for-reference. A folder or file of another r0, a stopped run, a file of
 # another case, a file that is not JSON and no folder or file at all are refused with a message
 # naming the folder or file, before anything is run.
 # Usage: bench_reference_run.sh FIBRESPH FIBRESPH_BENCH SOURCE_DIR
@@ -30,6 +31,19 @@ grep -q '"fibresph_bench_reference": 1' "$saved"
 run_bench --reference 0.01 --reference-run "$saved" > "$dir/out.txt"
 errors_are_round_off casting default
 grep -q "saved reference $saved" "$dir/out.txt"
+# --wait-for-reference: the reference run is held (SIGSTOP) until the bench, its sweep done, says
+# it is waiting for it, then let go; the bench takes it once it has finished.
+"$fibresph" run "$scene" --out "$dir/running" --threads 1 --quiet --set resolution.r0=0.01 &
+running=$!
+until [[ -f "$dir/running/metrics.csv" ]]; do sleep 0.1; done
+kill -STOP "$running"
+run_bench --reference 0.01 --reference-run "$dir/running" --wait-for-reference > "$dir/out.txt" &
+benching=$!
+until grep -q "waiting for the reference run" "$dir/out.txt" || ! kill -0 "$benching" 2>/dev/null; do sleep 0.5; done
+kill -CONT "$running"
+wait "$benching"
+wait "$running"
+errors_are_round_off casting default
 # The peers' dam break: its reference saved, then read back (the amg_pcg variant is the reference's settings).
 "$bench" --cases peer_dam_break --variants amg_pcg --threads 1 --levels 0.0948 --reference 0.0948 \
   --csv "$dir/bench.csv" --plots "$dir/plot-" --save-references "$dir/saved" > "$dir/out.txt"
