@@ -1,5 +1,7 @@
 #include "sim/neighbours.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -8,7 +10,6 @@
 namespace fibresph {
 
 namespace {
-
 
 // Fills grid (and its scratch cell_of / fill) for this step's positions; the arrays keep their
 // storage from step to step, so a run of constant particle count allocates nothing here.
@@ -96,6 +97,11 @@ void for_each_candidate(const CellGrid<D>& grid, const Vec<D>& x, Visit&& visit)
 
 }  // namespace
 
+// One search pass: each thread walks a contiguous block of rows and keeps its pairs (neighbour
+// and x_a - x_b) in its own buffer; the rows' counts give the offsets, and each thread then copies
+// its block into place, evaluating r, W and the gradient factor. A row's pairs come in the
+// candidates' order, as a search that counts first and fills second would give them. (Counting
+// first searched every candidate twice: 7 % of a step of the peers' dam break, session 12.)
 template <int D>
 void NeighbourList<D>::build(const ParticleSet<D>& particles, const Domain<D>& domain,
                              const Kernel<D>& kernel) {
@@ -104,44 +110,52 @@ void NeighbourList<D>::build(const ParticleSet<D>& particles, const Domain<D>& d
   make_grid(particles, domain, support, grid_, cell_of_, fill_);
   const auto& grid = grid_;
   const int rows = particles.fluid_count;
-
-  auto& count = count_;
-  count.assign(rows, 0);
-#pragma omp parallel for schedule(static)
-  for (int a = 0; a < rows; ++a) {
-    const Vec<D> xa = particles.position.col(a);
-    int c = 0;
-    for_each_candidate(grid, xa, [&](int b, const auto& xb) {
-      if (b != a && domain.displacement(xa, xb).squaredNorm() < support2) ++c;
-    });
-    count[a] = c;
-  }
   offset_.assign(rows + 1, 0);
-  for (int a = 0; a < rows; ++a) offset_[a + 1] = offset_[a] + count[a];
-  const int pairs = offset_[rows];
-  index_.resize(pairs);
-  r_.resize(D, pairs);
-  distance_.resize(pairs);
-  w_.resize(pairs);
-  f_.resize(pairs);
+  blocks_.resize(omp_get_max_threads());
 
-#pragma omp parallel for schedule(static)
-  for (int a = 0; a < rows; ++a) {
-    const Vec<D> xa = particles.position.col(a);
-    int p = offset_[a];
-    for_each_candidate(grid, xa, [&](int b, const auto& xb) {
-      if (b == a) return;
-      const Vec<D> d = domain.displacement(xa, xb);
-      const double r2 = d.squaredNorm();
-      if (r2 >= support2) return;
-      const double r = std::sqrt(r2);
-      index_[p] = b;
+#pragma omp parallel
+  {
+    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+    const int first = static_cast<int>(static_cast<long>(rows) * t / threads);
+    const int last = static_cast<int>(static_cast<long>(rows) * (t + 1) / threads);
+    PairBlock& block = blocks_[t];
+    block.neighbour.clear();
+    block.displacement.clear();
+    for (int a = first; a < last; ++a) {
+      const Vec<D> xa = particles.position.col(a);
+      const auto before = block.neighbour.size();
+      for_each_candidate(grid, xa, [&](int b, const auto& xb) {
+        if (b == a) return;
+        const Vec<D> d = domain.displacement(xa, xb);
+        if (d.squaredNorm() >= support2) return;
+        block.neighbour.push_back(b);
+        for (int k = 0; k < D; ++k) block.displacement.push_back(d[k]);
+      });
+      offset_[a + 1] = static_cast<int>(block.neighbour.size() - before);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int a = 0; a < rows; ++a) offset_[a + 1] += offset_[a];
+      const int pairs = offset_[rows];
+      index_.resize(pairs);
+      r_.resize(D, pairs);
+      distance_.resize(pairs);
+      w_.resize(pairs);
+      f_.resize(pairs);
+    }
+    const int start = offset_[first];
+    const int count = static_cast<int>(block.neighbour.size());
+    for (int i = 0; i < count; ++i) {
+      const int p = start + i;
+      const Vec<D> d = Eigen::Map<const Vec<D>>(block.displacement.data() + static_cast<std::size_t>(D) * i);
+      const double r = std::sqrt(d.squaredNorm());
+      index_[p] = block.neighbour[i];
       r_.col(p) = d;
       distance_[p] = r;
       w_[p] = kernel.value(r);
       f_[p] = kernel.gradient_factor(r);
-      ++p;
-    });
+    }
   }
 }
 

@@ -74,7 +74,12 @@ class NeighbourList {
   // Kept between builds so that the search allocates nothing once the particle count is steady.
   CellGrid<D> grid_;
   std::vector<long> cell_of_;
-  std::vector<int> fill_, count_;
+  std::vector<int> fill_;
+  struct PairBlock {  // one thread's pairs during build: neighbour and x_a - x_b (D values each)
+    std::vector<int> neighbour;
+    std::vector<double> displacement;
+  };
+  std::vector<PairBlock> blocks_;
 };
 
 }  // namespace fibresph
