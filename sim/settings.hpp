@@ -43,6 +43,9 @@ struct LinearSolverSettings {
   std::string method = "cg_ichol";  // one of linear_solver_names()
   double tolerance = 1e-8;          // relative residual |Ax - b| / |b|
   int max_iterations = 1000;
+  // Unknowns per particle: 1 for the PPE, D for the viscous system (velocity components,
+  // interleaved). Set by the system's owner, not a scene key; amg_pcg tunes its hierarchy by it.
+  int unknowns_per_particle = 1;
 };
 
 template <int D>

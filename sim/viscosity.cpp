@@ -10,7 +10,11 @@ ViscousPredictor<D>::ViscousPredictor(const SimulationSettings<D>& settings)
       stress_form_(settings.stress_form_weight > 0.0 && !settings.rheology.is_newtonian()),
       eps2_(0.01 * settings.h() * settings.h()),
       normalisation_(laplacian_normalisation(Kernel<D>(settings.kernel, settings.h()), settings.r0, eps2_)) {
-  if (settings.viscosity_scheme != ViscosityScheme::explicit_) solver_ = make_linear_solver(settings.viscosity_solver);
+  if (settings.viscosity_scheme != ViscosityScheme::explicit_) {
+    LinearSolverSettings solver = settings.viscosity_solver;
+    solver.unknowns_per_particle = D;
+    solver_ = make_linear_solver(solver);
+  }
 }
 
 template <int D>

@@ -1,5 +1,5 @@
 // Every linear solver of the registry (cholmod, cg_ichol, cg_jacobi, amg_pcg) on the kind of
-// system the PPE gives: a 2D SPH-like Laplacian (all neighbours within 2h = 2.6 dx, ~21 non-zeros
+// system the PPE gives (and, below, the implicit viscous system's): a 2D SPH-like Laplacian (all neighbours within 2h = 2.6 dx, ~21 non-zeros
 // a row) with a Dirichlet layer along one side, symmetric positive definite.
 #include <gtest/gtest.h>
 
@@ -80,23 +80,46 @@ SparseMatrix variable_coefficient(const SparseMatrix& laplacian, const Eigen::Ve
   return a;
 }
 
+// The viscous system's layout: two velocity components per particle, interleaved (row 2i + c),
+// each the variable-coefficient Laplacian, coupled through the components' sum as the stress form
+// couples them: a (x) I2 + 0.1 l (x) [1 1; 1 1], symmetric positive definite (l positive semi-definite).
+SparseMatrix two_components(const SparseMatrix& a, const SparseMatrix& l) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (int j = 0; j < a.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(a, j); it; ++it)
+      for (int c = 0; c < 2; ++c) t.emplace_back(2 * it.row() + c, 2 * it.col() + c, it.value());
+  for (int j = 0; j < l.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(l, j); it; ++it)
+      for (int c = 0; c < 2; ++c)
+        for (int e = 0; e < 2; ++e) t.emplace_back(2 * it.row() + c, 2 * it.col() + e, 0.1 * it.value());
+  SparseMatrix m(2 * a.rows(), 2 * a.cols());
+  m.setFromTriplets(t.begin(), t.end());
+  return m;
+}
+
 // Picard sweeps and steps hand a solver matrices with the same unknowns (compute_same_unknowns);
 // whatever it keeps from the earlier ones, each solve must reach the tolerance and the answer,
 // also when the matrix changes by orders of magnitude (amg_pcg then builds its hierarchy again).
-TEST_P(EverySolver, SolvesEveryMatrixOfASequenceWithTheSameUnknowns) {
+// unknowns_per_particle 2: the viscous system, two components per particle (amg_pcg coarsens it
+// aggressively).
+void solve_sequence(const std::string& method, int unknowns_per_particle) {
   const SparseMatrix laplacian = sph_laplacian(40);
-  const int n = static_cast<int>(laplacian.rows());
-  auto solver = make_linear_solver({GetParam(), 1e-10, 5000});
+  const int points = static_cast<int>(laplacian.rows());
+  const int n = points * unknowns_per_particle;
+  LinearSolverSettings settings{method, 1e-10, 5000};
+  settings.unknowns_per_particle = unknowns_per_particle;
+  auto solver = make_linear_solver(settings);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
   for (int k = 0; k < 8; ++k) {
     Eigen::VectorXd exact(n);
     for (int i = 0; i < n; ++i) exact[i] = std::cos(0.07 * i + 0.3 * k) + 0.5;
-    Eigen::VectorXd mu(n);
-    for (int i = 0; i < n; ++i) {
+    Eigen::VectorXd mu(points);
+    for (int i = 0; i < points; ++i) {
       mu[i] = 1.0 + 0.1 * std::sin(0.05 * i + k);   // nearby matrices, k = 0..5
       if (k >= 6 && (i / 40) % 8 < 4 && i % 40 < 30) mu[i] *= 1e6;  // plugs appear: another matrix altogether
     }
-    const SparseMatrix a = variable_coefficient(laplacian, mu);
+    const SparseMatrix scalar = variable_coefficient(laplacian, mu);
+    const SparseMatrix a = unknowns_per_particle == 1 ? scalar : two_components(scalar, laplacian);
     const Eigen::VectorXd b = a * exact;
     ASSERT_TRUE(k == 0 ? solver->compute(a) : solver->compute_same_unknowns(a));
     const SolveReport report = solver->solve(b, x);
@@ -106,6 +129,10 @@ TEST_P(EverySolver, SolvesEveryMatrixOfASequenceWithTheSameUnknowns) {
     EXPECT_LE((x - exact).cwiseAbs().maxCoeff(), (k < 6 ? 1e-5 : 1e-2) * exact.cwiseAbs().maxCoeff()) << "matrix " << k;
   }
 }
+
+TEST_P(EverySolver, SolvesEveryMatrixOfASequenceWithTheSameUnknowns) { solve_sequence(GetParam(), 1); }
+
+TEST_P(EverySolver, SolvesEveryMatrixOfASequenceOfTwoComponentSystems) { solve_sequence(GetParam(), 2); }
 
 class EveryIterativeSolver : public ::testing::TestWithParam<std::string> {};
 
