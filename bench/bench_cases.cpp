@@ -477,13 +477,22 @@ std::vector<Measurement> casting(const Options& options) {
     if (options.report) options.report(ref_row);
   };
   if (!after_sweep) obtain_reference();
-  // Each run's history (or, for the explicit scheme, that it is to be extrapolated), by variant,
-  // level and threads: the errors are taken once the reference is there.
+  // With the reference read after the sweep, each run's history (or, for the explicit scheme,
+  // that it is to be extrapolated) is kept by variant, level and threads, and the errors are taken
+  // once the reference is there; otherwise they are taken at once (and printed with the run).
   auto key = [](const std::string& variant, const std::string& level, int threads) {
     return variant + "|" + level + "|" + std::to_string(threads);
   };
   std::map<std::string, CastingHistory> histories;
   std::set<std::string> extrapolated;
+  auto take_errors = [&](Measurement& m, const CastingHistory& run) {
+    m.error = fill_difference(run, ref);
+    m.error2 = std::abs(run.orientation_x - ref.orientation_x) / ref.orientation_x;
+  };
+  auto extrapolate_to_reference = [&](Measurement& m) {
+    extrapolate(m, ref.time.back());
+    m.note += ", extrapolated to the reference's filling time; error not measured";
+  };
   const auto measured = sweep("casting", options, variants, levels, [&](const Variant& variant, double r0, int t) {
     Measurement m;
     m.case_name = "casting";
@@ -500,24 +509,46 @@ std::vector<Measurement> casting(const Options& options) {
       Meter meter(t);
       for (long s = explicit_steps(options, 2000); s > 0; --s) meter.step(sim, 1.0);
       meter.finish(m, sim.particles().fluid_count, sim.time());
-      extrapolated.insert(key(variant.name, m.level, t));
+      if (after_sweep)
+        extrapolated.insert(key(variant.name, m.level, t));
+      else
+        extrapolate_to_reference(m);
       return m;
     }
     Meter meter(t);
-    histories[key(variant.name, m.level, t)] =
+    const CastingHistory run =
         cast(io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), overrides), meter, m);
+    if (after_sweep)
+      histories[key(variant.name, m.level, t)] = run;
+    else
+      take_errors(m, run);
     return m;
   });
-  if (after_sweep) obtain_reference();
+  if (!after_sweep) {
+    std::vector<Measurement> rows{ref_row};
+    rows.insert(rows.end(), measured.begin(), measured.end());
+    return rows;
+  }
+  // The reference after the sweep: a run that stopped or broke leaves the sweep's rows, without
+  // errors, and a reference row that says why (as a run that goes unstable is a row of its own).
+  bool have_reference = true;
+  try {
+    obtain_reference();
+  } catch (const std::exception& e) {
+    have_reference = false;
+    ref_row.note = std::string("failed: ") + e.what();
+    if (options.report) options.report(ref_row);
+  }
   std::vector<Measurement> rows{ref_row};
   for (Measurement m : measured) {
     const std::string k = key(m.variant, m.level, m.threads);
     if (extrapolated.count(k)) {
-      extrapolate(m, ref.time.back());
-      m.note += ", extrapolated to the reference's filling time; error not measured";
-    } else if (const auto h = histories.find(k); h != histories.end()) {
-      m.error = fill_difference(h->second, ref);
-      m.error2 = std::abs(h->second.orientation_x - ref.orientation_x) / ref.orientation_x;
+      if (have_reference)
+        extrapolate_to_reference(m);
+      else
+        m.note = "first " + std::to_string(m.steps) + " steps only: no reference filling time to extrapolate to";
+    } else if (const auto h = histories.find(k); h != histories.end() && have_reference) {
+      take_errors(m, h->second);
     }
     rows.push_back(m);
   }
