@@ -589,7 +589,11 @@ std::vector<Measurement> peer_dam_break(const Options& options) {
   const double reference_r0 = reference_level(options, levels);
   const int threads = *std::max_element(options.threads.begin(), options.threads.end());
   Measurement ref_row = reference_row("peer_dam_break", "front arrival at the far wall", "run-up at 1 s", reference_r0);
-  const std::vector<std::string> ref_overrides = {"pressure.solver=amg_pcg"};
+  // The reference drops the deferred Laplacian correction: it re-solves the PPE up to 20 times a
+  // step and did not make this flow more accurate (docs/benchmarks.md, the session-7 table: run-up 6.4 % off
+  // with it, 5.3 % without), and at 80 000 particles it would take hours more. The CFL
+  // coefficient stays the scene's 0.1.
+  const std::vector<std::string> ref_overrides = {"pressure.solver=amg_pcg", "pressure.laplacian_correction=false"};
   const io::Scene ref_scene = io::load_scene(testing::example_path("dam_break_peer_2d.json"),
                                              joined({"resolution.r0=" + std::to_string(reference_r0)}, ref_overrides));
   PeerResult ref;
@@ -606,7 +610,7 @@ std::vector<Measurement> peer_dam_break(const Options& options) {
   } else {
     Meter ref_meter(threads);
     ref = peer_run(ref_overrides, reference_r0, ref_meter, ref_row);
-    ref_row.note = "default settings with amg_pcg";
+    ref_row.note = "amg_pcg, no Laplacian correction";
     saved = measured_reference(options, "peer_dam_break", ref_scene.resolved, ref_row,
                                {{"arrival", ref.arrival}, {"run_up", ref.run_up}});
   }
