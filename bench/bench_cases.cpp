@@ -735,14 +735,15 @@ const std::vector<Case>& cases() {
        hydrostatic},
       {"casting",
        "The paper's square-mould filling (examples/paper/square_gap50_uhpscc1.json: UHPSCC1, 2.5 % of 30 mm fibres) "
-       "until the mix comes to rest; errors against a reference at half the finest r0 (4x its particles): the largest "
-       "difference in mould fill fraction over time, and the relative difference in the fibres' <|e_x|> in the mould "
-       "at the end. Explicit viscosity (the paper's scheme, dt from eq. 12 with mu = eta + m tau0) runs its first "
+       "until the mix comes to rest; errors against a reference run at a finer r0 (its row; by default half the finest "
+       "level's, 4x its particles): the largest difference in mould fill fraction over time, and the relative "
+       "difference in the fibres' <|e_x|> in the mould at the end. Explicit viscosity (the paper's scheme, dt from eq. 12 with mu = eta + m tau0) runs its first "
        "steps and is extrapolated to the reference's filling time.",
        casting},
       {"peer_dam_break",
        "The peers' dam break (examples/dam_break_peer_2d.json: 4 m tank, 1.5 m water column), 1 s; errors against a "
-       "reference at half the finest r0: the time the front reaches the far wall, and the run-up height at 1 s.",
+       "reference run at a finer r0 (its row; by default half the finest level's): the time the front reaches the far "
+       "wall, and the run-up height at 1 s.",
        peer_dam_break},
       {"scaling",
        "Cost per step against N: the peers' dam break from rest, 5 steps after 2 warm-up steps, r0 halved from "
