@@ -589,13 +589,13 @@ std::vector<Measurement> peer_dam_break(const Options& options) {
   const double reference_r0 = reference_level(options, levels);
   const int threads = *std::max_element(options.threads.begin(), options.threads.end());
   Measurement ref_row = reference_row("peer_dam_break", "front arrival at the far wall", "run-up at 1 s", reference_r0);
-  // The reference drops the deferred Laplacian correction: it re-solves the PPE up to 20 times a
-  // step and did not make this flow more accurate (docs/benchmarks.md, the session-7 table: run-up 6.4 % off
-  // with it, 5.3 % without), and at 80 000 particles it would take hours more. The CFL
-  // coefficient stays the scene's 0.1.
-  const std::vector<std::string> ref_overrides = {"pressure.solver=amg_pcg", "pressure.laplacian_correction=false"};
+  // The reference is run as amg_one_sweep, without the deferred Laplacian correction: it re-solves
+  // the PPE up to 20 times a step and did not make this flow more accurate (docs/benchmarks.md, the
+  // session-7 table: run-up 6.4 % off with it, 5.3 % without), and at 80 000 particles it would
+  // take hours more. The CFL coefficient stays the scene's 0.1.
+  const std::vector<std::string> one_sweep = {"pressure.solver=amg_pcg", "pressure.laplacian_correction=false"};
   const io::Scene ref_scene = io::load_scene(testing::example_path("dam_break_peer_2d.json"),
-                                             joined({"resolution.r0=" + std::to_string(reference_r0)}, ref_overrides));
+                                             joined({"resolution.r0=" + std::to_string(reference_r0)}, one_sweep));
   PeerResult ref;
   SavedReference saved;
   if (const auto source = options.references.find("peer_dam_break"); source != options.references.end()) {
@@ -609,7 +609,7 @@ std::vector<Measurement> peer_dam_break(const Options& options) {
     }
   } else {
     Meter ref_meter(threads);
-    ref = peer_run(ref_overrides, reference_r0, ref_meter, ref_row);
+    ref = peer_run(one_sweep, reference_r0, ref_meter, ref_row);
     ref_row.note = "amg_pcg, no Laplacian correction";
     saved = measured_reference(options, "peer_dam_break", ref_scene.resolved, ref_row,
                                {{"arrival", ref.arrival}, {"run_up", ref.run_up}});
@@ -620,11 +620,11 @@ std::vector<Measurement> peer_dam_break(const Options& options) {
   const std::vector<Variant> variants = {
       {"default", {}},
       {"amg_pcg", {"pressure.solver=amg_pcg"}},
-      {"amg_one_sweep", {"pressure.solver=amg_pcg", "pressure.laplacian_correction=false"}},
+      {"amg_one_sweep", one_sweep},
       // Longer steps: the scene's CFL coefficient 0.1 (paper eq. 12) raised towards DFSPH's
       // (0.4 of the particle diameter), the step count the peers' timing is for.
-      {"amg_one_sweep_alpha0.2", {"pressure.solver=amg_pcg", "pressure.laplacian_correction=false", "time.alpha1=0.2"}},
-      {"amg_one_sweep_alpha0.3", {"pressure.solver=amg_pcg", "pressure.laplacian_correction=false", "time.alpha1=0.3"}},
+      {"amg_one_sweep_alpha0.2", joined(one_sweep, {"time.alpha1=0.2"})},
+      {"amg_one_sweep_alpha0.3", joined(one_sweep, {"time.alpha1=0.3"})},
       {"cholmod", {"pressure.solver=cholmod"}}};
   const auto measured = sweep("peer_dam_break", options, variants, levels, [&](const Variant& variant, double r0, int t) {
     Measurement m;
@@ -737,8 +737,8 @@ const std::vector<Case>& cases() {
        "The paper's square-mould filling (examples/paper/square_gap50_uhpscc1.json: UHPSCC1, 2.5 % of 30 mm fibres) "
        "until the mix comes to rest; errors against a reference run at a finer r0 (its row; by default half the finest "
        "level's, 4x its particles): the largest difference in mould fill fraction over time, and the relative "
-       "difference in the fibres' <|e_x|> in the mould at the end. Explicit viscosity (the paper's scheme, dt from eq. 12 with mu = eta + m tau0) runs its first "
-       "steps and is extrapolated to the reference's filling time.",
+       "difference in the fibres' <|e_x|> in the mould at the end. Explicit viscosity (the paper's scheme, dt from "
+       "eq. 12 with mu = eta + m tau0) runs its first steps and is extrapolated to the reference's filling time.",
        casting},
       {"peer_dam_break",
        "The peers' dam break (examples/dam_break_peer_2d.json: 4 m tank, 1.5 m water column), 1 s; errors against a "
