@@ -576,9 +576,14 @@ PeerResult peer_run(const std::vector<std::string>& overrides, double r0, Meter&
     last_time = sim->time();
     last_front = front;
   }
+  // The run-up: the top of the water climbing the far wall (x > 3.9 m), by the front's rule, so
+  // that spray does not count: the wall throws single particles up at twice the front's speed, and
+  // they fly ballistically with no neighbour within 1.5 r0.
   const auto& q = sim->particles();
+  std::vector<int> at_wall;
   for (int a = 0; a < q.fluid_count; ++a)
-    if (q.position(0, a) > 3.9) result.run_up = std::max(result.run_up, q.position(1, a));
+    if (q.position(0, a) > 3.9) at_wall.push_back(a);
+  if (!at_wall.empty()) result.run_up = postproc::surge_front<2>(q.position(Eigen::all, at_wall), 1, r0);
   meter.finish(m, q.fluid_count, sim->time());
   return result;
 }
@@ -617,15 +622,20 @@ std::vector<Measurement> peer_dam_break(const Options& options) {
   save_if_asked(options, reference_r0, saved);
   if (options.report) options.report(ref_row);
   std::vector<Measurement> rows{ref_row};
+  // The variants that keep the deferred Laplacian correction (up to 20 PPE solves a step) are not
+  // run at 19 881 particles: from their 3969-particle runs (103-160 s at 2 threads in session 12)
+  // and 2.2x the steps of 5x the particles, an estimated 20-45 min each, more than the rest of the
+  // sweep together.
+  constexpr double corrected_finest = 0.02;
   const std::vector<Variant> variants = {
-      {"default", {}},
-      {"amg_pcg", {"pressure.solver=amg_pcg"}},
+      {"default", {}, false, corrected_finest},
+      {"amg_pcg", {"pressure.solver=amg_pcg"}, false, corrected_finest},
       {"amg_one_sweep", one_sweep},
       // Longer steps: the scene's CFL coefficient 0.1 (paper eq. 12) raised towards DFSPH's
       // (0.4 of the particle diameter), the step count the peers' timing is for.
       {"amg_one_sweep_alpha0.2", joined(one_sweep, {"time.alpha1=0.2"})},
       {"amg_one_sweep_alpha0.3", joined(one_sweep, {"time.alpha1=0.3"})},
-      {"cholmod", {"pressure.solver=cholmod"}}};
+      {"cholmod", {"pressure.solver=cholmod"}, false, corrected_finest}};
   const auto measured = sweep("peer_dam_break", options, variants, levels, [&](const Variant& variant, double r0, int t) {
     Measurement m;
     m.case_name = "peer_dam_break";
@@ -743,7 +753,9 @@ const std::vector<Case>& cases() {
       {"peer_dam_break",
        "The peers' dam break (examples/dam_break_peer_2d.json: 4 m tank, 1.5 m water column), 1 s; errors against a "
        "reference run at a finer r0 (its row; by default half the finest level's): the time the front reaches the far "
-       "wall, and the run-up height at 1 s.",
+       "wall, and the run-up height at 1 s (the top of the water at the far wall, spray left out). default, amg_pcg "
+       "and cholmod keep the deferred Laplacian correction (up to 20 PPE solves a step) and are not run below r0 = "
+       "20 mm.",
        peer_dam_break},
       {"scaling",
        "Cost per step against N: the peers' dam break from rest, 5 steps after 2 warm-up steps, r0 halved from "
