@@ -141,6 +141,20 @@ int main(int argc, char** argv) {
     if (!options.references.emplace(case_name, path).second)
       usage("two references for case '" + case_name + "': " + options.references[case_name] + " and " + path);
   }
+  // The output folders are made (or refused) before a sweep that may run for hours, not after it.
+  auto make_folder = [](const std::filesystem::path& folder, const std::string& option) {
+    if (folder.empty()) return;
+    std::error_code error;
+    std::filesystem::create_directories(folder, error);
+    if (error || !std::filesystem::is_directory(folder))
+      usage(option + ": cannot make the folder '" + folder.string() + "'" + (error ? ": " + error.message() : ""));
+  };
+  make_folder(std::filesystem::path(csv).parent_path(), "--csv " + csv);
+  // A prefix ending in '/' names a folder; otherwise its last part begins each file name.
+  make_folder(std::filesystem::path(plots).parent_path(), "--plots " + plots);
+  if (!options.save_references.empty()) make_folder(options.save_references, "--save-references");
+  if (!markdown_file.empty() && !std::filesystem::is_regular_file(markdown_file))
+    usage("--markdown " + markdown_file + ": no such file (the bench splices its tables into an existing file)");
   const auto context = bench::current_context(argc, argv);
   options.provenance = "fibresph-bench at commit " + context.commit + " on " + context.machine + ", " + context.date;
   std::printf("fibresph-bench on %s, commit %s, %s\n", context.machine.c_str(), context.commit.c_str(),

@@ -71,4 +71,7 @@ expect_refused "is not a saved reference\|is not JSON" --reference 0.01 --refere
 # A run stopped by a signal (SIGTERM writes its checkpoint) has not finished.
 timeout -s TERM 4 "$fibresph" run "$scene" --out "$dir/stopped" --threads 1 --quiet --set resolution.r0=0.01 || true
 expect_refused "has not finished" --reference 0.01 --reference-run "$dir/stopped"
+# Output places that cannot be written are refused before anything runs, not after the sweep.
+expect_refused "no such file" --reference 0.01 --reference-run "$saved" --markdown "$dir/none.md"
+expect_refused "cannot make the folder" --reference 0.01 --reference-run "$saved" --save-references "$scene"
 echo "bench --reference-run: ok"
