@@ -660,6 +660,9 @@ std::vector<Measurement> scaling(const Options& options) {
       r0_levels(options, {0.0237, 0.01185, 0.005925, 0.0029625, 0.00148125}, {0.0237, 0.01185});
   // Incomplete-Cholesky CG needs ever more iterations as N grows: not run at 1e6.
   const std::vector<Variant> variants = {{"default", {}, false, 0.0029}, {"amg_pcg", {"pressure.solver=amg_pcg"}}};
+  // The scene's domain reaches 12 m for the spray thrown up the far wall: at r0 = 1.48 mm it
+  // would hold 2.4e7 particles at spacing r0, above the scene guard's 2e7, though 1e6 are seeded.
+  const std::string room_for_1e6 = "resolution.max_particles=3e7";
   return sweep("scaling", options, variants, levels, [&](const Variant& variant, double r0, int threads) {
     // Five steps of the small levels take a fraction of a second, too short to time once: each
     // level is run again from a fresh start until its timed steps add up to 2 s (at most 9
@@ -667,7 +670,8 @@ std::vector<Measurement> scaling(const Options& options) {
     std::vector<Measurement> runs;
     double timed = 0.0;
     while (runs.empty() || (timed < 2.0 && runs.size() < 9)) {
-      auto sim = testing::make_simulation<2>("dam_break_peer_2d.json", joined({"resolution.r0=" + std::to_string(r0)}, variant.overrides));
+      auto sim = testing::make_simulation<2>(
+          "dam_break_peer_2d.json", joined({"resolution.r0=" + std::to_string(r0), room_for_1e6}, variant.overrides));
       omp_set_num_threads(threads);
       for (int s = 0; s < 2; ++s) sim->step(1.0);  // warm-up: first allocations, the initial pressure
       Measurement m;
