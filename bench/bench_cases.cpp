@@ -336,7 +336,7 @@ std::vector<Measurement> hydrostatic(const Options& options) {
   const std::vector<Variant> variants = {{"default", {}},
                                          {"amg_pcg", {"pressure.solver=amg_pcg"}},
                                          {"cholmod", {"pressure.solver=cholmod"}},
-                                         {"plain_projection", {"pressure.incremental=false"}}};
+                                         {"plain_projection", {"pressure.scheme=plain"}}};
   return sweep("hydrostatic", options, variants, levels, [&](const Variant& variant, int deep, int threads) {
     const double H = 0.4, g = 9.81, rho = 1000.0, r0 = H / deep;
     auto sim = testing::make_simulation<2>("hydrostatic_tank_2d.json",

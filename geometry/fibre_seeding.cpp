@@ -84,9 +84,8 @@ int fibre_count_for(const FibreSeeding& fibres, double mix_volume) {
 }
 
 template <int D>
-double fibre_end_mass(const FibreSeeding& fibres, double mix_density, double r0) {
-  const double half = 0.5 * fibre_volume<D>(fibres);
-  return mix_density * std::max(0.0, std::pow(r0, D) - half) + fibres.density * half;
+double fibre_end_excess_mass(const FibreSeeding& fibres, double mix_density) {
+  return (fibres.density - mix_density) * 0.5 * fibre_volume<D>(fibres);
 }
 
 template <int D>
@@ -130,14 +129,8 @@ void seed_fibres(ParticleSet<D>& particles, const FibreSeeding& fibres, double r
     throw std::invalid_argument("key '" + key + "': only " + std::to_string(placed) + " of " + std::to_string(wanted) +
                                 " fibres of length " + std::to_string(fibres.length) +
                                 " m fit in the mix (they must lie wholly inside it, without sharing an end)");
-  const double mass = fibre_end_mass<D>(fibres, mix_density, r0);
-  const double volume = std::pow(r0, D);
   for (const auto& fibre : particles.fibres)
-    for (int a : {fibre.first, fibre.second}) {
-      particles.kind[a] = ParticleKind::fibre;
-      particles.mass[a] = mass;
-      particles.density[a] = mass / volume;
-    }
+    for (int a : {fibre.first, fibre.second}) particles.kind[a] = ParticleKind::fibre;
   particles.finalise();
 }
 
@@ -145,8 +138,8 @@ template int fibre_count_for<2>(const FibreSeeding&, double);
 template int fibre_count_for<3>(const FibreSeeding&, double);
 template double fibre_volume<2>(const FibreSeeding&);
 template double fibre_volume<3>(const FibreSeeding&);
-template double fibre_end_mass<2>(const FibreSeeding&, double, double);
-template double fibre_end_mass<3>(const FibreSeeding&, double, double);
+template double fibre_end_excess_mass<2>(const FibreSeeding&, double);
+template double fibre_end_excess_mass<3>(const FibreSeeding&, double);
 template void seed_fibres<2>(ParticleSet<2>&, const FibreSeeding&, double, double);
 template void seed_fibres<3>(ParticleSet<3>&, const FibreSeeding&, double, double);
 

@@ -1,11 +1,14 @@
 #pragma once
 // Random fibres in the mix (issue 4): each fibre takes two mix particles as its ends, placed exactly
 // one fibre length apart along a random direction (uniform in angle in 2D, on the sphere in 3D).
-// Replacing two particles keeps the particle volume. The fibre's mass (steel density, length,
-// diameter) is shared equally between its ends: each end is its parcel of mix, r0^D, with half the
-// fibre in place of the mix it displaces, m = rho_mix (r0^D - V_f / 2) + rho_s V_f / 2. (An end
-// of steel mass alone would be a parcel four times lighter than the mix at r0 = 10 mm in 2D, a
-// bubble that the projection accelerates four times harder: the coarse casting blew up with it.) A fibre must lie wholly in the mix: every point
+// Replacing two particles keeps the particle volume. Each end stays its parcel of mix, r0^D of
+// density rho_mix, so the projection sees no density jump; the fibre's weight beyond the mix it
+// displaces, (rho_s - rho_mix) V_f / 2 per end, is a force in the predictor
+// (SimulationSettings::fibre_excess_mass). Putting that mass into the end instead made an end
+// heavier than steel at fine r0 (23 600 kg/m^3 at r0 = 1.58 mm, where V_f / 2 > r0^2, and the mix
+// mass it displaced was dropped), a source/sink pair in a PPE whose matrix has no 1/rho; an end
+// of steel mass alone was a bubble four times lighter than the mix at r0 = 10 mm that blew the
+// coarse casting up. A fibre must lie wholly in the mix: every point
 // of it within r0 of a mix particle, so it crosses no wall and no gap. The same seed gives the
 // same fibres.
 #include <cstdint>
@@ -34,12 +37,13 @@ int fibre_count_for(const FibreSeeding& fibres, double mix_volume);
 template <int D>
 double fibre_volume(const FibreSeeding& fibres);
 
-// Mass of one fibre end in a parcel of volume r0^D of a mix of density mix_density.
+// The fibre's weight per end beyond the mix it displaces, (rho_s - rho_mix) V_f / 2 [kg, kg/m in
+// 2D]: carried by the predictor as a force on the end (negative for a fibre lighter than the mix).
 template <int D>
-double fibre_end_mass(const FibreSeeding& fibres, double mix_density, double r0);
+double fibre_end_excess_mass(const FibreSeeding& fibres, double mix_density);
 
-// Turns pairs of the particles' mix particles into fibres (kind fibre, fibre mass, density set so
-// that each keeps its particle volume r0^D). Throws std::invalid_argument, naming the fibres.*
+// Turns pairs of the particles' mix particles into fibres (kind fibre; mass and density those of
+// the mix parcel). Throws std::invalid_argument, naming the fibres.*
 // key, if the mix cannot hold them.
 template <int D>
 void seed_fibres(ParticleSet<D>& particles, const FibreSeeding& fibres, double r0, double mix_density);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "geometry/casting_2d.hpp"
+#include "geometry/fibre_seeding.hpp"
 #include "geometry/solid_3d.hpp"
 #include "geometry/solid_2d.hpp"
 #include "io/scene_schema.hpp"
@@ -588,8 +589,9 @@ SceneSetup<D> make_setup(const Scene& scene) {
 
   const auto& p = s["pressure"];
   c.pressure_solver = {p["solver"], p["tolerance"], p["max_iterations"]};
-  c.incremental_pressure = p["incremental"];
+  c.pressure_scheme = pressure_scheme_from_name(p["scheme"]);
   c.pressure_gradient = pressure_gradient_from_name(p["gradient"]);
+  c.volume_relaxation = p["volume_relaxation"];
   c.clamp_tension = p["clamp_tension"];
   c.laplacian_correction = p["laplacian_correction"];
   c.laplacian_sweeps = p["laplacian_sweeps"];
@@ -621,6 +623,8 @@ SceneSetup<D> make_setup(const Scene& scene) {
   setup.seeding.fibres = {fibres["count"].get<int>(), fibres["volume_fraction"].get<double>(), fibres["length"].get<double>(),
                           fibres["diameter"].get<double>(), fibres["density"].get<double>(),
                           fibres["seed"].get<std::uint64_t>()};
+  if (setup.seeding.fibres.wanted())
+    c.fibre_excess_mass = geometry::fibre_end_excess_mass<D>(setup.seeding.fibres, c.density);
   c.end_time = s["time"]["end"];
   c.rest_speed = s["time"]["rest_speed"];
   c.rest_duration = s["time"]["rest_duration"];

@@ -10,7 +10,8 @@ PressureProjection<D>::PressureProjection(const SimulationSettings<D>& settings)
     : settings_(settings),
       eps2_(0.01 * settings.h() * settings.h()),
       normalisation_(laplacian_normalisation(Kernel<D>(settings.kernel, settings.h()), settings.r0, eps2_)),
-      solver_(make_linear_solver(settings.pressure_solver)) {}
+      solver_(make_linear_solver(settings.pressure_solver)),
+      volume_correction_(Kernel<D>(settings.kernel, settings.h()), settings.r0, settings.volume_relaxation) {}
 
 template <int D>
 template <class PairTerm>
@@ -44,6 +45,20 @@ Vec<D> PressureProjection<D>::solved_gradient(int a, const ParticleSet<D>& parti
 }
 
 template <int D>
+Vec<D> PressureProjection<D>::corrected_gradient(int a, const ParticleSet<D>& particles,
+                                                 const NeighbourList<D>& neighbours,
+                                                 const KernelCorrection<D>& correction,
+                                                 const WallModel<D>& walls, const Eigen::VectorXd& volume,
+                                                 double dt, const VecArray<D>& u_star) const {
+  return correction.matrix[a] * gradient_sum(a, particles, neighbours, walls, volume, dt, u_star,
+                                             [&](int owner, double fa, double fb) {
+                                               // A wall ghost (owned by a) extrapolates a's own
+                                               // pressure: its difference stays linear.
+                                               return owner == a ? fb - fa : tension_free(owner, fb) - tension_free(a, fa);
+                                             });
+}
+
+template <int D>
 Vec<D> PressureProjection<D>::symmetric_gradient(int a, const ParticleSet<D>& particles,
                                                  const NeighbourList<D>& neighbours, const WallModel<D>& walls,
                                                  const Eigen::VectorXd& volume, double dt,
@@ -63,6 +78,8 @@ PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const Nei
   const int n = particles.fluid_count;
   field_.resize(n);
   for (int a = 0; a < n; ++a) field_[a] = particles.free_surface[a] ? (increment ? -particles.pressure[a] : 0.0) : 0.0;
+  volume_correction_.measure(particles, neighbours, volume);
+  report.volume_drift = volume_correction_.volume_drift(volume, n);
   // A group of fluid particles with no free-surface particle among them (a channel, a tank with a
   // lid, a drop squeezed against a wall) is a pure Neumann problem: singular, and solvable only if
   // its right-hand side sums to zero, which the discrete one does not quite (the kernel-corrected
@@ -158,7 +175,7 @@ PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const Nei
       triplets_[start[a]] = {a, a, diagonal > 0.0 ? diagonal : 1.0};
       continue;
     }
-    base_rhs_[a] = rhs - volume[a] * rho / dt * divergence;
+    base_rhs_[a] = rhs - volume[a] * rho / dt * (divergence - volume_correction_.target_divergence(a, dt));
     if (closed_group_[a] >= 0) {
       const double tie = 1e-6 * diagonal;
       diagonal += tie;
@@ -234,14 +251,14 @@ void PressureProjection<D>::correct(ParticleSet<D>& particles, const NeighbourLi
                                     const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star) {
   const int n = particles.fluid_count;
   VecArray<D> gradient(D, n);
-  // The incremental scheme keeps the corrected form: it accumulates grad p step after step, and
-  // only an exact gradient leaves a fluid at rest exactly at rest.
-  const bool symmetric =
-      settings_.pressure_gradient == PressureGradient::symmetric && !settings_.incremental_pressure;
+  // The incremental scheme always takes the corrected form: it accumulates grad p step after
+  // step, and only an exact gradient leaves a fluid at rest exactly at rest.
+  const bool symmetric = settings_.symmetric_pressure_gradient();
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a)
     gradient.col(a) = symmetric ? symmetric_gradient(a, particles, neighbours, walls, volume, dt, u_star)
-                                : solved_gradient(a, particles, neighbours, correction, walls, volume, dt, u_star);
+                      : increment_ ? solved_gradient(a, particles, neighbours, correction, walls, volume, dt, u_star)
+                                   : corrected_gradient(a, particles, neighbours, correction, walls, volume, dt, u_star);
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a)
     particles.velocity.col(a) = u_star.col(a) - dt / particles.density[a] * gradient.col(a);

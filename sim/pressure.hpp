@@ -24,6 +24,7 @@
 #include "sim/linear_solver.hpp"
 #include "sim/neighbours.hpp"
 #include "sim/settings.hpp"
+#include "sim/volume_correction.hpp"
 
 namespace fibresph {
 
@@ -33,6 +34,7 @@ struct PressureReport {
   bool converged = true;
   int unknowns = 0;
   int sweeps = 0;  // solves with the same matrix (1 + Laplacian-correction sweeps)
+  double volume_drift = 0.0;  // the mix's volume by its packing, relative (VolumeCorrection)
 };
 
 template <int D>
@@ -58,6 +60,11 @@ class PressureProjection {
                          const KernelCorrection<D>& correction, const WallModel<D>& walls,
                          const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star) const;
 
+  // The corrector's kernel-corrected gradient: solved_gradient with tension held at zero where
+  // the mix has a free surface (tension_free), for the full pressure; exact at rest, where p >= 0.
+  Vec<D> corrected_gradient(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
+                            const KernelCorrection<D>& correction, const WallModel<D>& walls,
+                            const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star) const;
   // sum_b V_b term(owner of b's value, f_a, f_b) grad_a W_ab over a's neighbours, wall ghosts included.
   template <class PairTerm>
   Vec<D> gradient_sum(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
@@ -82,6 +89,7 @@ class PressureProjection {
   double eps2_;
   double normalisation_;  // laplacian_normalisation() of the kernel
   std::unique_ptr<LinearSolver> solver_;
+  VolumeCorrection<D> volume_correction_;
   bool increment_ = false;
   // Closed groups (no free-surface particle): per row (fluid particle) its group (-1 if open or
   // on the free surface), volume and the weak tie to the previous pressure.

@@ -35,9 +35,27 @@ const char* to_string(PairMean mean);
 //   particles apart, also where the support is truncated (splashes, thin sheets, wall impact).
 // corrected: grad p_a = L_a sum_b V_b (p_b - p_a) grad_a W_ab, exact for linear fields, but not
 //   conservative: in a sheet a few particles thick it can point a particle into a wall.
+//   A mix at rest needs the exact form: the symmetric form's error balances gravity only in a
+//   packing compressed with depth, so a heap keeps creeping (docs/validation.md, "Arrest").
+//   With the full pressure, negative pressure counts as zero between fluid particles where the
+//   mix has a free surface, as in the symmetric form; wall ghosts stay linear.
 enum class PressureGradient { symmetric, corrected };
 PressureGradient pressure_gradient_from_name(const std::string& name);
 const char* to_string(PressureGradient form);
+
+// How the pressure enters the step (paper eqs. 5, 9, 10; docs/validation.md, "Pressure schemes").
+// plain: the paper's scheme, the predictor (eq. 5) without pressure and the PPE for p_n+1.
+// carried: the predictor carries -grad p_n / rho, the corrector's own gradient of the last step,
+//   and the PPE projects the velocity without it, u* + dt / rho grad p_n, for the whole p_n+1
+//   (the standard incremental scheme of Guermond, Minev & Shen 2006 written for the total
+//   pressure). The rheology and the viscous solve see a mix at rest in equilibrium inside the
+//   step; an inviscid fluid gets exactly the plain scheme's projection, hence its stability in
+//   violent flow.
+// incremental: the PPE solves for p_n+1 - p_n with the kernel-corrected gradient accumulated
+//   into grad p_n: exact at rest, unstable in violent free-surface flow.
+enum class PressureScheme { plain, carried, incremental };
+PressureScheme pressure_scheme_from_name(const std::string& name);
+const char* to_string(PressureScheme scheme);
 
 struct LinearSolverSettings {
   std::string method = "cg_ichol";  // one of linear_solver_names()
@@ -82,11 +100,11 @@ struct SimulationSettings {
   double stress_form_weight = 0.8;
 
   LinearSolverSettings pressure_solver{"cg_ichol", 1e-8, 2000};
-  // Incremental pressure correction: the predictor carries -grad p_n / rho and the PPE solves for
-  // the increment, so a fluid at rest is not sheared by a no-slip wall between predictor and
-  // corrector. false = the paper's plain scheme (eq. 5 without pressure).
-  bool incremental_pressure = false;
+  PressureScheme pressure_scheme = PressureScheme::plain;
   PressureGradient pressure_gradient = PressureGradient::symmetric;
+  // Relaxation time of the density-invariance source of the PPE (sim/volume_correction.hpp) [s];
+  // 0 = off.
+  double volume_relaxation = 0.0;
   bool clamp_tension = true;  // symmetric gradient: p < 0 counts as 0 where there is a free surface
   // Deferred correction that makes the PPE Laplacian exact for linear pressure fields where the
   // support is truncated (free surface): sweeps of the same SPD matrix, see pressure.hpp.
@@ -116,6 +134,9 @@ struct SimulationSettings {
   FibreConstraint fibre_constraint = FibreConstraint::projection;
   double fibre_tolerance = 1e-5;     // |L - L0| / L0
   int penalty_iterations = 200;      // most re-solves of one step with the penalty constraint
+  // Each end is a parcel of mix; the fibre's weight beyond the mix it displaces, per end
+  // [kg, kg/m in 2D], is a force m_x g on the end in the predictor (geometry/fibre_seeding.hpp).
+  double fibre_excess_mass = 0.0;
 
   double end_time = 1.0;
   // The run ends early once the fluid's rms speed stays below rest_speed for rest_duration
@@ -139,6 +160,13 @@ struct SimulationSettings {
   std::vector<WallSettings<D>> walls;
 
   double h() const { return h_over_r0 * r0; }
+  // The predictor carries -grad p_n / rho (carried and incremental schemes).
+  bool pressure_in_predictor() const { return pressure_scheme != PressureScheme::plain; }
+  bool incremental_pressure() const { return pressure_scheme == PressureScheme::incremental; }
+  // The corrector takes the symmetric gradient (the incremental scheme never does).
+  bool symmetric_pressure_gradient() const {
+    return pressure_gradient == PressureGradient::symmetric && !incremental_pressure();
+  }
   double surface_threshold() const {
     return free_surface_threshold > 0.0 ? free_surface_threshold : (D == 2 ? 1.5 : 2.4);
   }

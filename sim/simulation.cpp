@@ -106,6 +106,7 @@ void Simulation<D>::fill_record(const StepReport& report) {
   record_.rms_speed = mass > 0.0 ? std::sqrt(2.0 * energy / mass) : 0.0;
   record_.ppe_iterations = report.pressure.iterations;
   record_.ppe_residual = report.pressure.residual;
+  record_.volume_drift = report.pressure.volume_drift;
   record_.viscous_iterations = report.viscous.iterations;
   record_.free_surface_count = report.free_surface_count;
   record_.fibre_length_error = report.fibre_length_error;

@@ -16,6 +16,7 @@ struct StepRecord {
   double kinetic_energy = 0.0;  // of the fluid [J, or J/m in 2D]
   double max_speed = 0.0;
   double rms_speed = 0.0;  // sqrt(2 E_k / M) of the fluid
+  double volume_drift = 0.0;  // the mix's volume by its particles' packing, relative to its start (sim/volume_correction)
   int ppe_iterations = 0;
   double ppe_residual = 0.0;
   int viscous_iterations = 0;

@@ -13,8 +13,7 @@ Stepper<D>::Stepper(const SimulationSettings<D>& settings, ParticleSet<D>& parti
     : settings_(settings),
       particles_(particles),
       kernel_(settings.kernel, settings.h()),
-      walls_(particles, settings.walls, settings.r0,
-             settings.pressure_gradient == PressureGradient::symmetric && !settings.incremental_pressure),
+      walls_(particles, settings.walls, settings.r0, settings.symmetric_pressure_gradient()),
       viscous_(settings),
       pressure_(settings),
       wall_layer_(settings.r0) {
@@ -51,7 +50,7 @@ void Stepper<D>::update_rheology() {
 template <int D>
 void Stepper<D>::initialise_pressure() {
   pressure_initialised_ = true;
-  if (!settings_.incremental_pressure) return;
+  if (!settings_.pressure_in_predictor()) return;
   prepare();
   const int n = particles_.fluid_count;
   const double max_speed = n > 0 ? particles_.velocity.leftCols(n).colwise().norm().maxCoeff() : 0.0;
@@ -102,6 +101,7 @@ StepReport Stepper<D>::step(double max_dt) {
     start_position_ = particles_.position;  // members: reused step after step, no allocation
     start_velocity_ = particles_.velocity;
     start_pressure_ = particles_.pressure;
+    start_pressure_gradient_ = particles_.pressure_gradient;
     particles_.fibre_force.setZero();
     start_penalty(particles_, settings_.domain, penalty_);
     for (int attempt = 0;; ++attempt) {
@@ -113,6 +113,7 @@ StepReport Stepper<D>::step(double max_dt) {
       particles_.position = start_position_;
       particles_.velocity = start_velocity_;
       particles_.pressure = start_pressure_;
+      particles_.pressure_gradient = start_pressure_gradient_;
     }
   } else {
     project_and_move(dt, report);
@@ -141,8 +142,14 @@ void Stepper<D>::project_and_move(double dt, StepReport& report, bool again) {
   const int n = particles_.fluid_count;
   report.viscous = again ? viscous_.predict_again(particles_, neighbours_, walls_, dt, u_star_)
                          : viscous_.predict(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_, gradient_);
+  if (settings_.pressure_scheme == PressureScheme::carried) {
+    // The PPE projects the velocity without the carried -dt / rho grad p_n, for the whole p_n+1.
+#pragma omp parallel for schedule(static)
+    for (int a = 0; a < n; ++a)
+      u_star_.col(a) += dt / particles_.density[a] * particles_.pressure_gradient.col(a);
+  }
   report.pressure = pressure_.solve(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_,
-                                    settings_.incremental_pressure);
+                                    settings_.incremental_pressure());
   pressure_.correct(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_);
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {

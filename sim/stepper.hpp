@@ -57,7 +57,7 @@ class Stepper {
  private:
   void prepare();          // neighbours, correction, free surface
   // Before the first step: the pressure of the initial state (a full projection of u_0 + g dt that
-  // moves nothing), so that the incremental scheme starts from a balanced predictor.
+  // moves nothing), so that a scheme that carries the pressure starts from a balanced predictor.
   void initialise_pressure();
   void update_rheology();  // shear rate and effective viscosity from the current velocity
   // Eqs. 5, 6, 9, 10 and 11: predictor, PPE, corrector, position update.
@@ -83,6 +83,7 @@ class Stepper {
   std::vector<char> cleared_;               // mix particles moved out to the clearance this step
   VecArray<D> start_position_, start_velocity_;  // the state a penalty re-solve starts from
   Eigen::VectorXd start_pressure_;
+  VecArray<D> start_pressure_gradient_;
 };
 
 }  // namespace fibresph

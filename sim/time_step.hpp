@@ -43,7 +43,7 @@ TimeStepLimits time_step(const SimulationSettings<D>& s, double max_speed, doubl
   if (max_speed > 0.0) limits.cfl = s.alpha1 * s.r0 / max_speed;
   const double g = s.gravity.norm();
   if (g > 0.0) limits.force = s.force_coefficient * std::sqrt(s.h() / g);
-  if (s.pressure_gradient == PressureGradient::symmetric && !s.incremental_pressure && max_pressure > 0.0)
+  if (s.symmetric_pressure_gradient() && max_pressure > 0.0)
     limits.pressure = s.pressure_coefficient * s.h() / std::sqrt(2.0 * max_pressure / s.density);
   limits.dt = std::min({limits.cfl, limits.force, limits.pressure});
   if (s.max_dt > 0.0) limits.dt = std::min(limits.dt, s.max_dt);

@@ -67,8 +67,10 @@ class ViscousPredictor {
   // g, and -grad p_n / rho in the incremental pressure scheme.
   Vec<D> body_acceleration(const ParticleSet<D>& particles, int a) const {
     Vec<D> acceleration = settings_.gravity;
-    if (settings_.incremental_pressure) acceleration -= particles.pressure_gradient.col(a) / particles.density[a];
+    if (settings_.pressure_in_predictor()) acceleration -= particles.pressure_gradient.col(a) / particles.density[a];
     if (particles.fibre_force.cols() > 0) acceleration += particles.fibre_force.col(a) / particles.mass[a];
+    if (!particles.fibre_id.empty() && particles.fibre_id[a] >= 0)
+      acceleration += settings_.fibre_excess_mass / particles.mass[a] * settings_.gravity;
     return acceleration;
   }
   double pair_coefficient(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours, int a,

@@ -23,8 +23,8 @@ template <int D>
 class WallModel {
  public:
   // surface_without_column: the ghost of a free-surface particle carries no hydrostatic part (see
-  // pressure_difference); the scheme with the symmetric gradient wants it, the incremental one,
-  // whose accumulated gradient must be exact at rest, does not.
+  // pressure_difference); the scheme with the symmetric gradient wants it, the corrected one,
+  // which must be exact at rest, does not.
   WallModel(const ParticleSet<D>& particles, const std::vector<WallSettings<D>>& walls, double r0,
             bool surface_without_column = false)
       : particles_(particles), walls_(walls), min_distance_(0.5 * r0), surface_without_column_(surface_without_column) {}
@@ -104,9 +104,10 @@ class WallModel {
     const double normal_offset = n.dot(r_ba);
     const Vec<D> tangential_offset = r_ba - normal_offset * n;
     const double normal_mismatch = (u_star_a - wall(b).velocity).dot(n);
-    // A free-surface particle (p = 0) has no column of mix above it: extrapolating a hydrostatic
-    // gradient along the wall would push a sheet running up (or down) the wall upwards by a
-    // fraction of g.
+    // A free-surface particle (p = 0) has no column of mix above it: with the symmetric gradient,
+    // extrapolating a hydrostatic gradient along the wall would push a sheet running up (or
+    // down) the wall upwards by a fraction of g. The corrected gradient, which must be exact at
+    // rest, keeps it.
     const double tangential =
         increment || (surface_without_column_ && particles_.free_surface[a]) ? 0.0 : gravity.dot(tangential_offset);
     return rho_a * (tangential + normal_mismatch * normal_offset / dt);

@@ -25,7 +25,7 @@ fibresph_test(test_io SOURCES io/test_scene.cpp io/test_casting_scene.cpp io/tes
 add_dependencies(test_io fibresph)
 fibresph_test(test_validation LABEL validation
               SOURCES validation/test_poiseuille.cpp validation/test_hydrostatic.cpp validation/test_dam_break.cpp
-                      validation/test_stiff_block.cpp validation/test_casting_fill.cpp
+                      validation/test_stiff_block.cpp validation/test_arrest.cpp validation/test_casting_fill.cpp
                       validation/test_fibre_couette.cpp validation/test_hard_cases.cpp validation/test_determinism.cpp
               LIBS fibresph_io fibresph_postproc)
 fibresph_test(test_postproc SOURCES postproc/test_orientation_field.cpp postproc/test_fibre_statistics.cpp

@@ -1,5 +1,6 @@
 // Fibre seeding (issue 4): every fibre exactly one length long, wholly inside the mix, ends taken
-// from the mix's own particles (volume kept), half the fibre's mass on each end; the count from
+// from the mix's own particles (volume and mass kept: an end is a parcel of mix, the fibre's
+// excess weight a force, at every r0); the count from
 // the volume fraction; directions isotropic (<|cos theta|> = 2/pi in 2D, 1/2 in 3D; a = I/D);
 // the same seed gives the same fibres.
 #include <gtest/gtest.h>
@@ -64,9 +65,10 @@ TEST(FibreSeeding, FibresAreExactRigidPairsOfMixParticlesInsideTheMix) {
   // 2.5 % of 0.04 m^2 in strips of 30 mm x 0.5 mm: 67 fibres.
   EXPECT_EQ(static_cast<int>(q.fibres.size()), static_cast<int>(std::lround(0.025 * side * side / (0.03 * 5e-4))));
   EXPECT_EQ(q.fluid_count, 40 * 40);  // the ends replace mix particles: the particle count and volume stay
-  // Each end: its parcel of mix with half the fibre's steel in place of the mix it displaces.
+  // Each end: its parcel of mix; the steel beyond the mix it displaces is the predictor's force.
   const double half = 0.5 * 0.03 * 5e-4;
-  const double end_mass = 2411.0 * (r0 * r0 - half) + 7850.0 * half;
+  const double end_mass = 2411.0 * r0 * r0;
+  EXPECT_DOUBLE_EQ(fibre_end_excess_mass<2>(fibres, 2411.0), (7850.0 - 2411.0) * half);
   int ends = 0;
   for (int a = 0; a < q.fluid_count; ++a) {
     if (q.kind[a] != ParticleKind::fibre) {
@@ -75,6 +77,7 @@ TEST(FibreSeeding, FibresAreExactRigidPairsOfMixParticlesInsideTheMix) {
     }
     ++ends;
     EXPECT_DOUBLE_EQ(q.mass[a], end_mass);
+    EXPECT_DOUBLE_EQ(q.density[a], 2411.0);  // never heavier than the mix it sits in, at any r0
     EXPECT_NEAR(q.mass[a] / q.density[a], r0 * r0, 1e-18);  // the particle volume is kept
     for (int k = 0; k < 2; ++k) {
       EXPECT_GE(q.position(k, a), 0.0);

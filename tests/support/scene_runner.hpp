@@ -20,6 +20,13 @@ inline std::string scientific(double value) {
 
 inline std::string example_path(const std::string& name) { return std::string(FIBRESPH_SOURCE_DIR) + "/examples/" + name; }
 
+// The scheme that holds a mix at rest (docs/validation.md, "Arrest"): the predictor carries the
+// pressure, the corrector takes the exact (kernel-corrected) gradient, and the PPE keeps the
+// packing (volume relaxation 0.01 s).
+inline std::vector<std::string> arrest_scheme() {
+  return {"pressure.scheme=carried", "pressure.gradient=corrected", "pressure.volume_relaxation=0.01"};
+}
+
 template <int D>
 std::unique_ptr<Simulation<D>> make_simulation(const std::string& example, const std::vector<std::string>& overrides = {}) {
   const io::Scene scene = io::load_scene(example_path(example), overrides);

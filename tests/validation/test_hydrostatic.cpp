@@ -1,5 +1,6 @@
 // Hydrostatic tank (VALIDATION.md 4), 2D and 3D: bottom pressure within 1 % of rho g H, spurious
-// speed <= 1e-3 sqrt(g H) up to t sqrt(g/H) = 50, no particle lost.
+// speed <= 1e-3 sqrt(g H) up to t sqrt(g/H) = 50, no particle lost; with the castings' arrest
+// scheme (issue 23) 1e-4 sqrt(g H).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,8 +15,9 @@ namespace fibresph {
 namespace {
 
 template <int D>
-void check_tank(const std::string& example) {
-  auto sim = testing::make_simulation<D>(example);
+void check_tank(const std::string& example, const std::vector<std::string>& overrides = {},
+                double speed_bound = 1e-3) {
+  auto sim = testing::make_simulation<D>(example, overrides);
   const double H = 0.4, g = 9.81, rho = 1000.0;
   const double r0 = sim->settings().r0;
   const int fluid = sim->particles().fluid_count;
@@ -42,7 +44,7 @@ void check_tank(const std::string& example) {
   ::testing::Test::RecordProperty("bottom_pressure_error", testing::scientific((bottom - expected) / expected));
   ::testing::Test::RecordProperty("spurious_speed", testing::scientific(worst_speed / speed_scale));
   EXPECT_NEAR(bottom / expected, 1.0, 0.01);
-  EXPECT_LE(worst_speed, 1e-3 * speed_scale);
+  EXPECT_LE(worst_speed, speed_bound * speed_scale);
   EXPECT_EQ(q.fluid_count, fluid);
   for (int a = 0; a < q.fluid_count; ++a) ASSERT_TRUE(sim->settings().domain.contains(q.position.col(a)));
   // No interior particle flagged as free surface: one layer (the top) is.
@@ -58,12 +60,18 @@ void check_tank(const std::string& example) {
 
 TEST(HydrostaticTank, StaysAtRest2D) { check_tank<2>("hydrostatic_tank_2d.json"); }
 
+// The scheme a yield-stress mix takes to stop (plain projection for the whole pressure, carried
+// in the predictor, corrected gradient, volume relaxation) holds water at rest too.
+TEST(HydrostaticTank, StaysAtRestWithTheArrestScheme2D) {
+  check_tank<2>("hydrostatic_tank_2d.json", testing::arrest_scheme(), 1e-4);
+}
+
 // The symmetric pressure gradient of the plain projection (sim/time_step.hpp) acts as a fluid of
 // sound speed c = sqrt(2 p / rho): the tank, whose body-force limit alone would allow 3 h / c at
 // time.force_coefficient = 0.3, pairs its rows and blows up within 0.1 s when that wave limit is
 // lifted (time.pressure_coefficient = 10), and stays stable under the default 0.5.
 std::vector<std::string> symmetric_tank(double pressure_coefficient) {
-  return {"pressure.incremental=false", "pressure.gradient=symmetric", "time.force_coefficient=0.3",
+  return {"pressure.scheme=plain", "pressure.gradient=symmetric", "time.force_coefficient=0.3",
           "time.pressure_coefficient=" + std::to_string(pressure_coefficient)};
 }
 

@@ -32,8 +32,9 @@ TEST_P(StiffBlock, StaysAtRest) {
 
 // The same block with a yield stress its weight overcomes (tau0 = 200 Pa < rho g H = 1.2 kPa)
 // slumps and spreads; with time.rest_speed the run ends once it has settled, well before
-// time.end. The threshold is 1 cm/s and not lower because the settled heap keeps creeping at an
-// rms speed of 5-6 mm/s (the same at r0 = 2.5 mm; an open defect, docs/validation.md).
+// time.end. The threshold is 1 cm/s and not lower because with the paper's plain scheme the
+// settled heap keeps creeping at an rms speed of 5-6 mm/s (the same at r0 = 2.5 mm; the arrest
+// scheme of tests/validation/test_arrest.cpp stops a slump, docs/validation.md).
 TEST(SlumpingBlock, ComesToRestAndTheRunEndsThere) {
   constexpr double rest_speed = 1e-2, rest_duration = 0.1, end = 5.0;
   auto sim = testing::make_simulation<2>(

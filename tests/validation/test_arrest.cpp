@@ -1,0 +1,161 @@
+// A yield-stress mix at rest stays at rest, and one that flows stops where the physics says
+// (issue 23; VALIDATION.md 9; docs/validation.md, "Arrest"). All with the arrest scheme of
+// tests/support/scene_runner.hpp.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "support/scene_runner.hpp"
+
+namespace fibresph {
+namespace {
+
+std::vector<std::string> with_arrest(std::vector<std::string> overrides) {
+  const auto scheme = testing::arrest_scheme();
+  overrides.insert(overrides.begin(), scheme.begin(), scheme.end());
+  return overrides;
+}
+
+double largest_speed(const ParticleSet<2>& q) {
+  return q.fluid_count > 0 ? q.velocity.leftCols(q.fluid_count).colwise().norm().maxCoeff() : 0.0;
+}
+
+// A flat Bingham layer (200 x 50 mm, wall to wall, tau0 = 50 Pa far below rho g H = 1.2 kPa,
+// which a flat layer does not feel as shear) is in equilibrium inside every step: spurious speed
+// below 1e-4 sqrt(g H) from the first step on, and every particle unyielded, where the paper's
+// plain projection shears it at the floor every step (about 7 mm/s, docs/validation.md).
+TEST(BinghamLayer, StaysAtRestUnyieldedInsideEveryStep) {
+  auto sim = testing::make_simulation<2>(
+      "bingham_block_2d.json", with_arrest({"resolution.r0=0.005", "material.tau0=50", "material.m=1e4",
+                                            "fluid.0.min=[0,0]", "fluid.0.max=[0.2,0.05]", "viscosity.solver=cg_ichol"}));
+  const double H = 0.05, g = 9.81;
+  struct Watch : SimulationObserver<2> {
+    double worst = 0.0, worst_drift = 0.0;
+    void on_step(const ParticleSet<2>& q, const StepRecord& r) override {
+      worst = std::max(worst, largest_speed(q));
+      worst_drift = std::max(worst_drift, std::abs(r.volume_drift));
+    }
+  } watch;
+  sim->run(watch);
+  const auto& q = sim->particles();
+  int yielded = 0;
+  for (int a = 0; a < q.fluid_count; ++a) yielded += !sim->settings().rheology.unyielded(q.shear_rate[a]);
+  RecordProperty("spurious_speed", testing::scientific(watch.worst / std::sqrt(g * H)));
+  RecordProperty("volume_drift", testing::scientific(watch.worst_drift));
+  EXPECT_LE(watch.worst, 1e-4 * std::sqrt(g * H));
+  EXPECT_EQ(yielded, 0);
+  EXPECT_LE(watch.worst_drift, 1e-3);
+}
+
+// Steel fibres (30 mm, 0.5 mm, 7850 kg/m^3) in the layer, which holds their weight with its yield
+// stress (tau0 = 200 Pa, the paper's UHPSCC1): each end is a parcel of mix carrying the fibre's
+// excess weight as a force. Seeding moves the ends off the lattice by up to 0.4 r0, and the
+// packing relaxes from that (about 0.06 r0 in the first second, with or without the steel), so
+// the steel's own effect is measured against the same run with fibres as dense as the mix. The
+// weight, switched on at t = 0, first sets each end down by about 0.01 r0 within 0.25 s (the
+// regularised mix's start-up); after that none moves by more than 0.01 r0 in a second (measured
+// 0.008 r0; the two runs' mix particles part by about half that, their packings relaxing along
+// slightly different paths). Not gated: the ends still sink on average by 0.002 r0 a second
+// (1e-5 m/s, 200 times the regularised law's creep under that load; open, docs/validation.md).
+TEST(BinghamLayer, HoldsHeavyFibresWhereTheyAre) {
+  auto make = [](const std::string& fibre_density) {
+    return testing::make_simulation<2>(
+        "bingham_block_2d.json",
+        with_arrest({"resolution.r0=0.005", "material.tau0=200", "material.m=1e4", "fluid.0.min=[0,0]",
+                     "fluid.0.max=[0.2,0.05]", "viscosity.solver=cg_ichol", "fibres.count=20",
+                     "fibres.density=" + fibre_density}));
+  };
+  const auto steel = make("7850"), neutral = make("2411");
+  const auto& q = steel->particles();
+  ASSERT_EQ(q.fibres.size(), 20u);
+  ASSERT_GT(steel->settings().fibre_excess_mass, 0.0);
+  ASSERT_EQ(neutral->settings().fibre_excess_mass, 0.0);
+  auto offset = [&] { return VecArray<2>(q.position.leftCols(q.fluid_count) - neutral->particles().position.leftCols(q.fluid_count)); };
+  steel->advance(0.25);
+  neutral->advance(0.25);
+  const VecArray<2> loaded = offset();
+  steel->advance(1.25);
+  neutral->advance(1.25);
+  const VecArray<2> later = offset();
+  double set_down = 0.0, moved = 0.0, mean_sinking = 0.0;
+  int ends = 0;
+  for (int a = 0; a < q.fluid_count; ++a) {
+    if (q.fibre_id[a] < 0) continue;
+    set_down = std::max(set_down, loaded.col(a).norm());
+    moved = std::max(moved, (later.col(a) - loaded.col(a)).norm());
+    mean_sinking += loaded(1, a) - later(1, a);
+    ++ends;
+  }
+  mean_sinking /= ends;
+  const double r0 = steel->settings().r0;
+  RecordProperty("set_down_over_r0", testing::scientific(set_down / r0));
+  RecordProperty("largest_move_in_1s_over_r0", testing::scientific(moved / r0));
+  RecordProperty("mean_sinking_in_1s_over_r0", testing::scientific(mean_sinking / r0));
+  EXPECT_LE(moved, 0.01 * r0);
+}
+
+// Deposit of examples/slump_2d.json against lubrication theory (VALIDATION.md 9): a 100 mm
+// column of a Bingham paste (tau0 = 50 Pa, rho g H = 2.3 kPa) collapses against a no-slip wall
+// onto a no-slip bed. Lubrication gives h(x) = sqrt(2 tau0 (L - x) / (rho g)) with
+// A = (2/3) sqrt(2 tau0 / (rho g)) L^(3/2). Gates: the mix stops (rms speed below 1 mm/s for
+// 0.2 s) within a few seconds; the profile within 2 r0 of h(x) from 2h off the wall to 0.85 L;
+// the packing's volume within 0.5 % at every step, and the deposit's area, reconstructed by
+// columns r0 wide (valid once the heap is a graph h(x), not while its nose overhangs), within 1 %.
+// Not gated: the run-out (-7.0 % at r0 = 2.5 mm against the issue's 5 %: the front stops blunt,
+// about 4 r0 high, where lubrication has h -> 0; open, docs/validation.md), and the film the
+// wall keeps (tau0 / (rho g) = 2.2 mm thick, one particle layer, up to the column's height).
+TEST(Slump, StopsOnTheLubricationDeposit) {
+  auto sim = testing::make_simulation<2>("slump_2d.json");
+  const auto& s = sim->settings();
+  const auto& q = sim->particles();
+  const double r0 = s.r0, rho = s.density, g = 9.81, tau0 = s.rheology.tau0;
+  const double area = q.fluid_count * r0 * r0;
+  const double L = std::pow(3.0 * area / (2.0 * std::sqrt(2.0 * tau0 / (rho * g))), 2.0 / 3.0);
+  // The deposit by columns r0 wide: its top particle plus half a spacing.
+  auto profile = [&] {
+    std::map<long, double> top;
+    for (int a = 0; a < q.fluid_count; ++a) {
+      const long column = static_cast<long>(std::floor(q.position(0, a) / r0));
+      auto [it, fresh] = top.emplace(column, q.position(1, a));
+      if (!fresh) it->second = std::max(it->second, q.position(1, a));
+    }
+    return top;
+  };
+  auto reconstructed_area = [&] {
+    double sum = 0.0;
+    for (const auto& [column, y] : profile()) sum += (y + 0.5 * r0) * r0;
+    return sum;
+  };
+  struct Watch : SimulationObserver<2> {
+    double worst_drift = 0.0;
+    void on_step(const ParticleSet<2>&, const StepRecord& r) override {
+      worst_drift = std::max(worst_drift, std::abs(r.volume_drift));
+    }
+  } watch;
+  sim->run(watch);
+  const double area_error = reconstructed_area() / area - 1.0;
+  double front = 0.0, worst_height = 0.0;
+  for (int a = 0; a < q.fluid_count; ++a) front = std::max(front, q.position(0, a) + 0.5 * r0);
+  for (const auto& [column, y] : profile()) {
+    const double x = (column + 0.5) * r0;
+    if (x < 2.0 * s.h() || x > 0.85 * L) continue;
+    const double h = std::sqrt(2.0 * tau0 * (L - x) / (rho * g));
+    worst_height = std::max(worst_height, std::abs(y + 0.5 * r0 - h));
+  }
+  RecordProperty("rest_time", testing::scientific(sim->came_to_rest_at()));
+  RecordProperty("run_out_error", testing::scientific(front / L - 1.0));
+  RecordProperty("profile_error_over_r0", testing::scientific(worst_height / r0));
+  RecordProperty("volume_drift", testing::scientific(watch.worst_drift));
+  RecordProperty("area_error", testing::scientific(area_error));
+  ASSERT_GT(sim->came_to_rest_at(), 0.0) << "the mix did not stop by t = " << s.end_time;
+  EXPECT_LT(sim->came_to_rest_at(), 3.0);
+  EXPECT_LE(worst_height, 2.0 * r0);
+  EXPECT_LE(watch.worst_drift, 5e-3);
+  EXPECT_LE(std::abs(area_error), 0.01);
+  EXPECT_GT(front, 0.8 * L);  // it spread (the column was 0.27 L wide)
+}
+
+}  // namespace
+}  // namespace fibresph
