@@ -128,6 +128,8 @@ void resolve_object(const std::string& source, const json& in, json& out, const 
             hint += " " + head + ",";
         }
       if (!hint.empty()) hint.pop_back();
+      if (schema_path == "pressure.incremental")  // a scene written before session 16
+        fail(source, key, "was replaced by pressure.scheme: \"incremental\" for true, \"plain\" for false");
       fail(source, key, "unknown key (known here:" + hint + ")");
     }
     if (is_group && !known) {

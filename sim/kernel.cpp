@@ -28,19 +28,11 @@ Kernel<D>::Kernel(KernelType type, double h) : type_(type), h_(h) {
 
 template <int D>
 double laplacian_normalisation(const Kernel<D>& kernel, double r0, double eps2) {
-  const int reach = static_cast<int>(std::ceil(kernel.support() / r0)) + 1;
   const double volume = std::pow(r0, D);
   double moment = 0.0;
-  std::array<int, 3> i{};
-  for (i[0] = -reach; i[0] <= reach; ++i[0])
-    for (i[1] = -reach; i[1] <= reach; ++i[1])
-      for (i[2] = (D == 3 ? -reach : 0); i[2] <= (D == 3 ? reach : 0); ++i[2]) {
-        double r2 = 0.0;
-        for (int k = 0; k < D; ++k) r2 += i[k] * i[k] * r0 * r0;
-        if (r2 == 0.0) continue;
-        const double r = std::sqrt(r2);
-        moment += volume * (-kernel.gradient_factor(r)) * r2 * r2 / (r2 + eps2);
-      }
+  for_each_lattice_point<D>(r0, kernel.support(), [&](double r2) {
+    if (r2 > 0.0) moment += volume * (-kernel.gradient_factor(std::sqrt(r2))) * r2 * r2 / (r2 + eps2);
+  });
   return D / moment;
 }
 

@@ -64,4 +64,18 @@ class Kernel {
 template <int D>
 double laplacian_normalisation(const Kernel<D>& kernel, double r0, double eps2);
 
+// Calls visit(r2) with the squared distance of every point of the lattice of spacing r0 (the
+// origin included, r2 = 0) within reach of the origin and a little beyond.
+template <int D, class Visit>
+void for_each_lattice_point(double r0, double reach, Visit visit) {
+  const int n = static_cast<int>(std::ceil(reach / r0)) + 1;
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j)
+      for (int k = (D == 3 ? -n : 0); k <= (D == 3 ? n : 0); ++k) {
+        double r2 = i * i * r0 * r0 + j * j * r0 * r0;
+        if (D == 3) r2 += k * k * r0 * r0;
+        visit(r2);
+      }
+}
+
 }  // namespace fibresph

@@ -39,22 +39,12 @@ Vec<D> PressureProjection<D>::solved_gradient(int a, const ParticleSet<D>& parti
                                               const NeighbourList<D>& neighbours,
                                               const KernelCorrection<D>& correction,
                                               const WallModel<D>& walls, const Eigen::VectorXd& volume,
-                                              double dt, const VecArray<D>& u_star) const {
-  return correction.matrix[a] * gradient_sum(a, particles, neighbours, walls, volume, dt, u_star,
-                                             [](int, double fa, double fb) { return fb - fa; });
-}
-
-template <int D>
-Vec<D> PressureProjection<D>::corrected_gradient(int a, const ParticleSet<D>& particles,
-                                                 const NeighbourList<D>& neighbours,
-                                                 const KernelCorrection<D>& correction,
-                                                 const WallModel<D>& walls, const Eigen::VectorXd& volume,
-                                                 double dt, const VecArray<D>& u_star) const {
+                                              double dt, const VecArray<D>& u_star, bool hold_tension) const {
+  // A wall ghost (owned by a) extrapolates a's own pressure: its difference stays linear.
   return correction.matrix[a] * gradient_sum(a, particles, neighbours, walls, volume, dt, u_star,
                                              [&](int owner, double fa, double fb) {
-                                               // A wall ghost (owned by a) extrapolates a's own
-                                               // pressure: its difference stays linear.
-                                               return owner == a ? fb - fa : tension_free(owner, fb) - tension_free(a, fa);
+                                               return !hold_tension || owner == a ? fb - fa
+                                                                                  : tension_free(owner, fb) - tension_free(a, fa);
                                              });
 }
 
@@ -257,8 +247,7 @@ void PressureProjection<D>::correct(ParticleSet<D>& particles, const NeighbourLi
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a)
     gradient.col(a) = symmetric ? symmetric_gradient(a, particles, neighbours, walls, volume, dt, u_star)
-                      : increment_ ? solved_gradient(a, particles, neighbours, correction, walls, volume, dt, u_star)
-                                   : corrected_gradient(a, particles, neighbours, correction, walls, volume, dt, u_star);
+                      : solved_gradient(a, particles, neighbours, correction, walls, volume, dt, u_star, !increment_);
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a)
     particles.velocity.col(a) = u_star.col(a) - dt / particles.density[a] * gradient.col(a);

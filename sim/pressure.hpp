@@ -56,15 +56,13 @@ class PressureProjection {
 
  private:
   // Kernel-corrected gradient of the solved field (p, or the increment) at fluid particle a.
+  // hold_tension: the corrector's form for the full pressure, with tension between mix particles
+  // held at zero where the mix has a free surface (tension_free); exact at rest, where p >= 0.
   Vec<D> solved_gradient(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
                          const KernelCorrection<D>& correction, const WallModel<D>& walls,
-                         const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star) const;
+                         const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star,
+                         bool hold_tension = false) const;
 
-  // The corrector's kernel-corrected gradient: solved_gradient with tension held at zero where
-  // the mix has a free surface (tension_free), for the full pressure; exact at rest, where p >= 0.
-  Vec<D> corrected_gradient(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                            const KernelCorrection<D>& correction, const WallModel<D>& walls,
-                            const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star) const;
   // sum_b V_b term(owner of b's value, f_a, f_b) grad_a W_ab over a's neighbours, wall ghosts included.
   template <class PairTerm>
   Vec<D> gradient_sum(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,

@@ -1,6 +1,5 @@
 #include "sim/volume_correction.hpp"
 
-#include <array>
 #include <cmath>
 
 namespace fibresph {
@@ -8,16 +7,8 @@ namespace fibresph {
 template <int D>
 VolumeCorrection<D>::VolumeCorrection(const Kernel<D>& kernel, double r0, double relaxation_time)
     : relaxation_time_(relaxation_time), self_(kernel.value(0.0)) {
-  const int reach = static_cast<int>(std::ceil(kernel.support() / r0)) + 1;
   double sum = 0.0;
-  std::array<int, 3> i{};
-  for (i[0] = -reach; i[0] <= reach; ++i[0])
-    for (i[1] = -reach; i[1] <= reach; ++i[1])
-      for (i[2] = (D == 3 ? -reach : 0); i[2] <= (D == 3 ? reach : 0); ++i[2]) {
-        double r2 = 0.0;
-        for (int k = 0; k < D; ++k) r2 += i[k] * i[k] * r0 * r0;
-        sum += kernel.value(std::sqrt(r2));
-      }
+  for_each_lattice_point<D>(r0, kernel.support(), [&](double r2) { sum += kernel.value(std::sqrt(r2)); });
   lattice_ = std::pow(r0, D) * sum;
 }
 

@@ -67,6 +67,9 @@ TEST_P(BadInput, IsRefusedWithKeyAndReason) {
 INSTANTIATE_TEST_SUITE_P(
     Table, BadInput,
     ::testing::Values(BadScene{{"material.viscosity=3"}, "", "key 'material.viscosity': unknown key"},
+                      BadScene{{"pressure.incremental=true"}, "", "key 'pressure.incremental': was replaced by pressure.scheme"},
+                      BadScene{{"pressure.scheme=\"lagged\""}, "", "key 'pressure.scheme'"},
+                      BadScene{{"pressure.volume_relaxation=-1"}, "", "key 'pressure.volume_relaxation'"},
                       BadScene{{"walls.0.condition=navier_slip"}, "", "key 'walls.0.slip_length': value 0 must be > 0"},
                       BadScene{{"material.eta=-5"}, "", "key 'material.eta': value -5 is out of range (must be > 0)"},
                       BadScene{{"material.eta=\"thick\""}, "", "key 'material.eta': value \"thick\" is not a number"},
