@@ -36,14 +36,14 @@ const char* to_string(PairMean mean);
 // corrected: grad p_a = L_a sum_b V_b (p_b - p_a) grad_a W_ab, exact for linear fields, but not
 //   conservative: in a sheet a few particles thick it can point a particle into a wall.
 //   A mix at rest needs the exact form: the symmetric form's error balances gravity only in a
-//   packing compressed with depth, so a heap keeps creeping (docs/validation.md, "Arrest").
+//   packing compressed with depth, so a heap keeps creeping (docs/validation.md, "Arrest and volume").
 //   With the full pressure, negative pressure counts as zero between fluid particles where the
 //   mix has a free surface, as in the symmetric form; wall ghosts stay linear.
 enum class PressureGradient { symmetric, corrected };
 PressureGradient pressure_gradient_from_name(const std::string& name);
 const char* to_string(PressureGradient form);
 
-// How the pressure enters the step (paper eqs. 5, 9, 10; docs/validation.md, "Pressure schemes").
+// How the pressure enters the step (paper eqs. 5, 9, 10; docs/validation.md, "Arrest and volume").
 // plain: the paper's scheme, the predictor (eq. 5) without pressure and the PPE for p_n+1.
 // carried: the predictor carries -grad p_n / rho, the corrector's own gradient of the last step,
 //   and the PPE projects the velocity without it, u* + dt / rho grad p_n, for the whole p_n+1

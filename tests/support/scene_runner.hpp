@@ -20,7 +20,7 @@ inline std::string scientific(double value) {
 
 inline std::string example_path(const std::string& name) { return std::string(FIBRESPH_SOURCE_DIR) + "/examples/" + name; }
 
-// The scheme that holds a mix at rest (docs/validation.md, "Arrest"): the predictor carries the
+// The scheme that holds a mix at rest (docs/validation.md, "Arrest and volume"): the predictor carries the
 // pressure, the corrector takes the exact (kernel-corrected) gradient, and the PPE keeps the
 // packing (volume relaxation 0.01 s).
 inline std::vector<std::string> arrest_scheme() {

@@ -1,6 +1,6 @@
 // A yield-stress mix at rest stays at rest, and one that flows stops where the physics says
-// (issue 23; VALIDATION.md 9; docs/validation.md, "Arrest"). All with the arrest scheme of
-// tests/support/scene_runner.hpp.
+// (issue 23; VALIDATION.md 9; docs/validation.md, "Arrest and volume"). All with the arrest
+// scheme of tests/support/scene_runner.hpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
