@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <utility>
+#include <vector>
 
 #include "support/scene_runner.hpp"
 
@@ -94,6 +96,53 @@ TEST(BinghamLayer, HoldsHeavyFibresWhereTheyAre) {
   RecordProperty("largest_move_in_1s_over_r0", testing::scientific(moved / r0));
   RecordProperty("mean_sinking_in_1s_over_r0", testing::scientific(mean_sinking / r0));
   EXPECT_LE(moved, 0.01 * r0);
+}
+
+// Cessation (Chatzimina et al. 2005): the periodic channel of examples/poiseuille_bingham_2d.json
+// (H = 50 mm, eta = 50 Pa s) with no body force, its fluid started at U = 5 cm/s between no-slip
+// walls. A Newtonian fluid decays exponentially at nu pi^2 / (4 H^2) = 20.6 1/s (backward Euler
+// at dt = 1 ms: ln(1 + 20.6 dt) / dt = 20.35 1/s). A Bingham fluid stops in finite time: the
+// energy balance dE/dt <= -tau0 int |du/dy| dy <= -2 tau0 u_max, with E <= rho H u_max^2 and
+// E_0 = rho U^2 H, bounds the stopping time by rho U H / tau0 (0.06 s at tau0 = 100 Pa).
+TEST(Cessation, BinghamStopsInFiniteTimeNewtonianDecaysExponentially) {
+  constexpr double U = 0.05, H = 0.05, rho = 2400.0, eta = 50.0, tau0 = 100.0;
+  struct Trace : SimulationObserver<2> {
+    std::vector<std::pair<double, double>> rms;
+    void on_step(const ParticleSet<2>&, const StepRecord& r) override { rms.emplace_back(r.time, r.rms_speed); }
+    double at(double t) const {
+      for (const auto& [time, speed] : rms)
+        if (time >= t - 1e-9) return speed;
+      return rms.back().second;
+    }
+  };
+  auto run = [&](double yield_stress) {
+    auto sim = testing::make_simulation<2>(
+        "poiseuille_bingham_2d.json", {"gravity=[0,0]", "fluid.0.velocity=[" + std::to_string(U) + ",0]",
+                                       "material.tau0=" + std::to_string(yield_stress), "time.end=0.5",
+                                       "time.dt_max=0.001"});
+    Trace trace;
+    sim->run(trace);
+    return trace;
+  };
+  const Trace newtonian = run(0.0), bingham = run(tau0);
+  const double rate = std::log(newtonian.at(0.2) / newtonian.at(0.4)) / 0.2;
+  const double expected = std::log(1.0 + eta / rho * M_PI * M_PI / (4 * H * H) * 1e-3) / 1e-3;
+  const double bound = rho * U * H / tau0;
+  double stopped_at = -1.0;
+  for (const auto& [time, speed] : bingham.rms)
+    if (speed < 1e-9 * U) {
+      stopped_at = time;
+      break;
+    }
+  RecordProperty("bingham_stop_time", testing::scientific(stopped_at));
+  RecordProperty("newtonian_decay_rate", testing::scientific(rate));
+  RecordProperty("bingham_rms_at_bound", testing::scientific(bingham.at(bound) / U));
+  RecordProperty("newtonian_rms_at_bound", testing::scientific(newtonian.at(bound) / U));
+  EXPECT_NEAR(rate / expected, 1.0, 0.02);
+  EXPECT_LT(bingham.at(bound), 1e-9 * U);         // stopped by the bound
+  EXPECT_LT(bingham.at(0.5), 1e-9 * U);           // and stays stopped
+  EXPECT_GT(newtonian.at(bound), 0.1 * U);        // where the Newtonian fluid still moves
+  EXPECT_GT(newtonian.at(0.5), 1e-6 * U);         // and keeps decaying, never stopping
 }
 
 // Deposit of examples/slump_2d.json against lubrication theory (VALIDATION.md 9): a 100 mm
