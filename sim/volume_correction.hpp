@@ -45,8 +45,6 @@ class VolumeCorrection {
   // full-support particles count V_a / c_a, the others V_a (negative = volume lost).
   double volume_drift(const Eigen::VectorXd& volume, int fluid_count) const;
 
-  const Eigen::VectorXd& compression() const { return compression_; }
-
  private:
   double relaxation_time_;
   double self_;      // W(0)
