@@ -119,6 +119,7 @@ void write_checkpoint(const fs::path& path, const std::string& scene_name, const
   w.put_vector(opened);
   w.put(s.resting_since);
   w.put<std::uint8_t>(s.pressure_initialised);
+  w.put<std::uint8_t>(s.symmetric_gradient);
   w.put(s.wall_seconds);
   w.put<std::int64_t>(p.fluid_count);
   w.put_matrix(p.position);
@@ -193,6 +194,7 @@ Checkpoint<D> read_checkpoint(const fs::path& path) {
   s.opened.assign(opened.begin(), opened.end());
   s.resting_since = r.get<double>();
   s.pressure_initialised = r.get<std::uint8_t>() != 0;
+  s.symmetric_gradient = r.get<std::uint8_t>() != 0;
   s.wall_seconds = r.get<double>();
   auto& p = c.particles;
   p.fluid_count = static_cast<int>(r.get<std::int64_t>());

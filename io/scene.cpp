@@ -594,11 +594,13 @@ SceneSetup<D> make_setup(const Scene& scene) {
   c.pressure_scheme = pressure_scheme_from_name(p["scheme"]);
   c.pressure_gradient = pressure_gradient_from_name(p["gradient"]);
   c.volume_relaxation = p["volume_relaxation"];
+  c.calm_speed = p["calm_speed"];
   c.clamp_tension = p["clamp_tension"];
   c.laplacian_correction = p["laplacian_correction"];
   c.laplacian_sweeps = p["laplacian_sweeps"];
   c.laplacian_tolerance = p["laplacian_tolerance"];
   c.free_surface_threshold = p["free_surface_threshold"];
+  c.hold_enclosed_voids = p["hold_enclosed_voids"];
 
   c.shifting = s["shifting"]["enabled"];
   c.wall_clearance = s["boundary"]["clearance"];

@@ -2,6 +2,6 @@
 add_library(fibresph_sim STATIC
   particles.cpp kernel.cpp neighbours.cpp rheology.cpp settings.cpp
   linear_solver.cpp linear_solver_cholmod.cpp linear_solver_krylov.cpp linear_solver_hypre.cpp
-  kinematics.cpp fibres.cpp fibre_wall_contact.cpp wall_clearance.cpp viscosity.cpp pressure.cpp volume_correction.cpp shifting.cpp stepper.cpp guards.cpp simulation.cpp)
+  kinematics.cpp fibres.cpp fibre_wall_contact.cpp wall_clearance.cpp viscosity.cpp pressure.cpp volume_correction.cpp enclosed_voids.cpp shifting.cpp stepper.cpp guards.cpp simulation.cpp)
 target_include_directories(fibresph_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fibresph_sim PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE SuiteSparse::SuiteSparse Hypre::Hypre)

@@ -34,7 +34,8 @@ struct ParticleSet {
   // Fluid particles only (size fluid_count); filled by the stepper.
   Eigen::VectorXd shear_rate;           // gd = sqrt(2 D:D)
   Eigen::VectorXd effective_viscosity;  // mu(gd)
-  std::vector<std::uint8_t> free_surface;
+  std::vector<std::uint8_t> free_surface;  // 0 interior, 1 open surface, 2 enclosed pocket (sim/enclosed_voids)
+  Eigen::VectorXd surface_pressure;       // a free-surface particle's Dirichlet value (0 on the open surface)
   VecArray<D> pressure_gradient;  // grad p of the last projection, carried by the incremental scheme
 
   // Boundary particles only (indexed by particle index - fluid_count).

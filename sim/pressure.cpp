@@ -1,5 +1,7 @@
 #include "sim/pressure.hpp"
 
+#include "sim/enclosed_voids.hpp"
+
 #include <algorithm>
 #include <limits>
 
@@ -11,7 +13,8 @@ PressureProjection<D>::PressureProjection(const SimulationSettings<D>& settings)
       eps2_(0.01 * settings.h() * settings.h()),
       normalisation_(laplacian_normalisation(Kernel<D>(settings.kernel, settings.h()), settings.r0, eps2_)),
       solver_(make_linear_solver(settings.pressure_solver)),
-      volume_correction_(Kernel<D>(settings.kernel, settings.h()), settings.r0, settings.volume_relaxation) {}
+      volume_correction_(Kernel<D>(settings.kernel, settings.h()), settings.r0, settings.volume_relaxation),
+      symmetric_(settings.symmetric_pressure_gradient()) {}
 
 template <int D>
 template <class PairTerm>
@@ -67,7 +70,12 @@ PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const Nei
   increment_ = increment;
   const int n = particles.fluid_count;
   field_.resize(n);
-  for (int a = 0; a < n; ++a) field_[a] = particles.free_surface[a] ? (increment ? -particles.pressure[a] : 0.0) : 0.0;
+  // A free-surface particle's value: 0 on the open surface, its pocket's pressure on an enclosed
+  // one (sim/enclosed_voids.hpp).
+  for (int a = 0; a < n; ++a) {
+    const double known = particles.surface_pressure.size() == n ? particles.surface_pressure[a] : 0.0;
+    field_[a] = particles.free_surface[a] ? (increment ? known - particles.pressure[a] : known) : 0.0;
+  }
   volume_correction_.measure(particles, neighbours, volume);
   report.volume_drift = volume_correction_.volume_drift(volume, n);
   // A group of fluid particles with no free-surface particle among them (a channel, a tank with a
@@ -243,7 +251,7 @@ void PressureProjection<D>::correct(ParticleSet<D>& particles, const NeighbourLi
   VecArray<D> gradient(D, n);
   // The incremental scheme always takes the corrected form: it accumulates grad p step after
   // step, and only an exact gradient leaves a fluid at rest exactly at rest.
-  const bool symmetric = settings_.symmetric_pressure_gradient();
+  const bool symmetric = symmetric_;
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a)
     gradient.col(a) = symmetric ? symmetric_gradient(a, particles, neighbours, walls, volume, dt, u_star)

@@ -50,6 +50,10 @@ class PressureProjection {
 
   // particles.velocity = u* - dt / rho grad(solved pressure) on fluid particles, and
   // particles.pressure_gradient updated to grad p_n+1.
+  // Whether correct() takes the symmetric gradient (settings; the adaptive form sets it per step).
+  void use_symmetric_gradient(bool symmetric) { symmetric_ = symmetric; }
+  bool symmetric_gradient() const { return symmetric_; }
+
   void correct(ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
                const KernelCorrection<D>& correction, const WallModel<D>& walls,
                const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star);
@@ -89,6 +93,7 @@ class PressureProjection {
   std::unique_ptr<LinearSolver> solver_;
   VolumeCorrection<D> volume_correction_;
   bool increment_ = false;
+  bool symmetric_ = false;
   // Closed groups (no free-surface particle): per row (fluid particle) its group (-1 if open or
   // on the free surface), volume and the weak tie to the previous pressure.
   void make_compatible(Eigen::VectorXd& rhs, int fluid_count);

@@ -47,10 +47,16 @@ PairMean pair_mean_from_name(const std::string& name) {
 PressureGradient pressure_gradient_from_name(const std::string& name) {
   if (name == "symmetric") return PressureGradient::symmetric;
   if (name == "corrected") return PressureGradient::corrected;
+  if (name == "adaptive") return PressureGradient::adaptive;
   throw std::invalid_argument("unknown pressure gradient '" + name + "'");
 }
 const char* to_string(PressureGradient form) {
-  return form == PressureGradient::symmetric ? "symmetric" : "corrected";
+  switch (form) {
+    case PressureGradient::symmetric: return "symmetric";
+    case PressureGradient::corrected: return "corrected";
+    case PressureGradient::adaptive: return "adaptive";
+  }
+  return "?";
 }
 
 PressureScheme pressure_scheme_from_name(const std::string& name) {

@@ -39,7 +39,7 @@ const char* to_string(PairMean mean);
 //   packing compressed with depth, so a heap keeps creeping (docs/validation.md, "Arrest and volume").
 //   With the full pressure, negative pressure counts as zero between fluid particles where the
 //   mix has a free surface, as in the symmetric form; wall ghosts stay linear.
-enum class PressureGradient { symmetric, corrected };
+enum class PressureGradient { symmetric, corrected, adaptive };
 PressureGradient pressure_gradient_from_name(const std::string& name);
 const char* to_string(PressureGradient form);
 
@@ -105,6 +105,9 @@ struct SimulationSettings {
   // Relaxation time of the density-invariance source of the PPE (sim/volume_correction.hpp) [s];
   // 0 = off.
   double volume_relaxation = 0.0;
+  // pressure.gradient = adaptive: the corrected form while the mix's rms speed is below this, the
+  // symmetric one from three times it [m/s].
+  double calm_speed = 0.01;
   bool clamp_tension = true;  // symmetric gradient: p < 0 counts as 0 where there is a free surface
   // Deferred correction that makes the PPE Laplacian exact for linear pressure fields where the
   // support is truncated (free surface): sweeps of the same SPD matrix, see pressure.hpp.
@@ -115,6 +118,7 @@ struct SimulationSettings {
   int step_retries = 3;    // a failed step is taken again with dt halved, up to this many times
   double energy_jump = 1e3;  // kinetic energy growing by more than this factor in one step is unstable
   double free_surface_threshold = 0.0;  // div r below this marks a free-surface particle; 0 = 1.5 (2D) / 2.4 (3D)
+  bool hold_enclosed_voids = false;     // p = 0 only where the empty side is open (sim/enclosed_voids.hpp)
 
   bool shifting = true;  // without it a sheared ISPH lattice clusters and blows up (docs/validation.md)
   // Mix particles are kept at least this far from a wall surface, as a fraction of r0 (0 = off;
@@ -163,9 +167,13 @@ struct SimulationSettings {
   // The predictor carries -grad p_n / rho (carried and incremental schemes).
   bool pressure_in_predictor() const { return pressure_scheme != PressureScheme::plain; }
   bool incremental_pressure() const { return pressure_scheme == PressureScheme::incremental; }
-  // The corrector takes the symmetric gradient (the incremental scheme never does).
+  // The corrector takes the symmetric gradient (the incremental scheme never does); with the
+  // adaptive form the stepper decides step by step (Stepper::choose_pressure_gradient).
   bool symmetric_pressure_gradient() const {
     return pressure_gradient == PressureGradient::symmetric && !incremental_pressure();
+  }
+  bool adaptive_pressure_gradient() const {
+    return pressure_gradient == PressureGradient::adaptive && !incremental_pressure();
   }
   double surface_threshold() const {
     return free_surface_threshold > 0.0 ? free_surface_threshold : (D == 2 ? 1.5 : 2.4);

@@ -30,6 +30,7 @@ void Simulation<D>::save(Snapshot& s) const {
   s.step = step_;
   s.record = record_;
   s.pressure_initialised = stepper_.pressure_initialised();
+  s.symmetric_gradient = stepper_.symmetric_gradient();
 }
 
 template <int D>
@@ -46,6 +47,7 @@ void Simulation<D>::restore(const Snapshot& s) {
   step_ = s.step;
   record_ = s.record;
   stepper_.set_pressure_initialised(s.pressure_initialised);
+  stepper_.set_symmetric_gradient(s.symmetric_gradient);
 }
 
 template <int D>
@@ -170,6 +172,7 @@ SimulationState Simulation<D>::state() const {
   s.opened = opened_;
   s.resting_since = rest_.resting_since();
   s.pressure_initialised = stepper_.pressure_initialised();
+  s.symmetric_gradient = stepper_.symmetric_gradient();
   s.wall_seconds = record_.wall_seconds;
   return s;
 }
@@ -183,6 +186,7 @@ void Simulation<D>::restore(const SimulationState& s) {
   opened_ = s.opened;
   rest_.restore(s.resting_since);
   stepper_.set_pressure_initialised(s.pressure_initialised);
+  stepper_.set_symmetric_gradient(s.symmetric_gradient);
   wall_seconds_before_ = s.wall_seconds;
   started_ = std::chrono::steady_clock::now();
   resumed_ = true;

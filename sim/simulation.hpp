@@ -37,6 +37,7 @@ struct SimulationState {
   std::vector<bool> opened; // per wall: a gate already taken out
   double resting_since = -1.0;
   bool pressure_initialised = false;
+  bool symmetric_gradient = true;  // Stepper::symmetric_gradient (pressure.gradient = adaptive)
   double wall_seconds = 0.0;  // of the run so far, so that a resumed run's clock goes on
 };
 
@@ -103,6 +104,7 @@ class Simulation {
     long step = 0;
     StepRecord record;
     bool pressure_initialised = false;
+    bool symmetric_gradient = true;
   };
   void save(Snapshot& s) const;
   void restore(const Snapshot& s);

@@ -28,10 +28,11 @@ void Stepper<D>::prepare() {
   correction_.compute(neighbours_, volume_, settings_.gradient_correction);
   const double threshold = settings_.surface_threshold();
   int surface = 0;
-  for (int a = 0; a < particles_.fluid_count; ++a) {
-    particles_.free_surface[a] = correction_.position_divergence[a] < threshold;
-    surface += particles_.free_surface[a];
-  }
+  for (int a = 0; a < particles_.fluid_count; ++a)
+    particles_.free_surface[a] = correction_.position_divergence[a] < threshold ? open_surface : interior_particle;
+  particles_.surface_pressure.setZero(particles_.fluid_count);
+  if (settings_.hold_enclosed_voids) enclosed_voids_.classify(particles_, neighbours_, settings_.domain, settings_.r0);
+  for (int a = 0; a < particles_.fluid_count; ++a) surface += particles_.free_surface[a] == open_surface;
   free_surface_count_ = surface;
 }
 
@@ -64,6 +65,20 @@ void Stepper<D>::initialise_pressure() {
 }
 
 template <int D>
+void Stepper<D>::choose_pressure_gradient() {
+  if (!settings_.adaptive_pressure_gradient()) return;
+  const int n = particles_.fluid_count;
+  double sum = 0.0;
+  for (int a = 0; a < n; ++a) sum += particles_.mass[a] * particles_.velocity.col(a).squaredNorm();
+  const double mass = n > 0 ? particles_.mass.head(n).sum() : 1.0;
+  const double rms = std::sqrt(sum / mass);
+  if (symmetric_gradient_ && rms < settings_.calm_speed) symmetric_gradient_ = false;
+  if (!symmetric_gradient_ && rms > 3.0 * settings_.calm_speed) symmetric_gradient_ = true;
+  pressure_.use_symmetric_gradient(symmetric_gradient_);
+  walls_.set_surface_without_column(symmetric_gradient_);
+}
+
+template <int D>
 StepReport Stepper<D>::step(double max_dt) {
   StepReport report;
   if (!pressure_initialised_) initialise_pressure();
@@ -89,8 +104,9 @@ StepReport Stepper<D>::step(double max_dt) {
     }
     max_pressure = settings_.density * settings_.gravity.norm() * (highest - lowest);
   }
-  report.limits = time_step(settings_, max_speed, max_mu, max_pressure);
-  const double dt = std::min(report.limits.dt, max_dt);
+  choose_pressure_gradient();
+  report.limits = time_step(settings_, max_speed, max_mu, pressure_.symmetric_gradient() ? max_pressure : 0.0);
+  const double dt = landing_step(report.limits.dt, max_dt);
   report.dt = dt;
   viscous_.use_explicit(report.limits.explicit_viscosity);
 

@@ -5,6 +5,7 @@
 //   -> particle shifting.
 #include <vector>
 
+#include "sim/enclosed_voids.hpp"
 #include "sim/wall_layer_grid.hpp"
 #include "sim/kinematics.hpp"
 #include "sim/neighbours.hpp"
@@ -49,6 +50,15 @@ class Stepper {
   // compute it again).
   bool pressure_initialised() const { return pressure_initialised_; }
   void set_pressure_initialised(bool done) { pressure_initialised_ = done; }
+  // pressure.gradient = adaptive: whether the corrector takes the symmetric form now (part of a
+  // checkpoint: the choice has hysteresis).
+  bool symmetric_gradient() const { return symmetric_gradient_; }
+  void set_symmetric_gradient(bool symmetric) {
+    symmetric_gradient_ = symmetric;
+    if (!settings_.adaptive_pressure_gradient()) return;
+    pressure_.use_symmetric_gradient(symmetric);
+    walls_.set_surface_without_column(symmetric);
+  }
 
   const NeighbourList<D>& neighbours() const { return neighbours_; }
   const Kernel<D>& kernel() const { return kernel_; }
@@ -60,6 +70,12 @@ class Stepper {
   // moves nothing), so that a scheme that carries the pressure starts from a balanced predictor.
   void initialise_pressure();
   void update_rheology();  // shear rate and effective viscosity from the current velocity
+  // pressure.gradient = adaptive, a criterion measured on the castings and the dam break
+  // (docs/validation.md): the corrected gradient, exact at rest, where the mix is calm (rms speed
+  // below pressure.calm_speed), the symmetric one, whose pair forces hold violent flow together,
+  // from three times that speed (the corrected form blew the dam break up at its impact, and three
+  // of eight castings in their pour).
+  void choose_pressure_gradient();
   // Eqs. 5, 6, 9, 10 and 11: predictor, PPE, corrector, position update.
   // again: a penalty re-solve (sim/viscosity predict_again: the viscosity of the first solve).
   void project_and_move(double dt, StepReport& report, bool again = false);
@@ -76,7 +92,9 @@ class Stepper {
   PressureProjection<D> pressure_;
   VecArray<D> u_star_;
   int free_surface_count_ = 0;
+  EnclosedVoids<D> enclosed_voids_;
   bool pressure_initialised_ = false;
+  bool symmetric_gradient_ = true;
   std::vector<PenaltyIterate<D>> penalty_;  // the penalty constraint's per-fibre iteration
   std::vector<char> held_;                  // fibre ends pressed against a wall (projection)
   WallLayerGrid<D> wall_layer_;             // for fibre-wall contact

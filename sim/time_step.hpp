@@ -3,7 +3,8 @@
 // limit only for explicit viscosity, plus the usual body-force limit c sqrt(h / |g|) (VALIDATION.md
 // section 7), which bounds the first steps of a flow that starts from rest.
 //
-// With the symmetric pressure gradient of the corrector, -1/rho sum V_b (p_a + p_b) grad W, one more:
+// With the symmetric pressure gradient of the corrector, -1/rho sum V_b (p_a + p_b) grad W, one more
+// (max_pressure > 0 in time_step only for a step that takes it):
 // its part -2 p_a / rho sum V_b grad W is zero on a regular lattice but pushes particles apart
 // wherever they bunch, as the pressure of a weakly compressible fluid with c^2 = 2 p / rho would.
 // That stiffness is not seen by the PPE, so an explicit wave CFL bound applies,
@@ -43,7 +44,7 @@ TimeStepLimits time_step(const SimulationSettings<D>& s, double max_speed, doubl
   if (max_speed > 0.0) limits.cfl = s.alpha1 * s.r0 / max_speed;
   const double g = s.gravity.norm();
   if (g > 0.0) limits.force = s.force_coefficient * std::sqrt(s.h() / g);
-  if (s.symmetric_pressure_gradient() && max_pressure > 0.0)
+  if (max_pressure > 0.0)  // the caller passes 0 unless the step takes the symmetric gradient
     limits.pressure = s.pressure_coefficient * s.h() / std::sqrt(2.0 * max_pressure / s.density);
   limits.dt = std::min({limits.cfl, limits.force, limits.pressure});
   if (s.max_dt > 0.0) limits.dt = std::min(limits.dt, s.max_dt);
@@ -55,6 +56,19 @@ TimeStepLimits time_step(const SimulationSettings<D>& s, double max_speed, doubl
     limits.explicit_viscosity = limits.viscous >= limits.dt;
   }
   return limits;
+}
+
+// The step towards the next stop (a frame, a gate, the end): the remaining time in equal steps no
+// longer than the limit, so that dt does not jump at a stop. A step cut short to land on a frame
+// (3.64e-3 s, then 2.68e-3) kicked a casting at rest from an rms speed of 1e-5 to 3e-3 m/s: the
+// projection leaves u_n a divergence of (dt_n / rho) (L - div grad) p_n, the mismatch of the PPE's
+// Laplacian and the corrector's operators, and the next PPE divides it by its own dt. With equal
+// steps dt only changes where its limit does.
+inline double landing_step(double limit, double remaining) {
+  if (!(remaining > limit)) return remaining;
+  if (!std::isfinite(remaining)) return limit;
+  const double steps = std::ceil(remaining / limit * (1.0 - 1e-12));
+  return remaining / steps;
 }
 
 }  // namespace fibresph

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "sim/enclosed_voids.hpp"
 #include "sim/neighbours.hpp"
 #include "sim/particles.hpp"
 #include "sim/settings.hpp"
@@ -28,6 +29,9 @@ class WallModel {
   WallModel(const ParticleSet<D>& particles, const std::vector<WallSettings<D>>& walls, double r0,
             bool surface_without_column = false)
       : particles_(particles), walls_(walls), min_distance_(0.5 * r0), surface_without_column_(surface_without_column) {}
+
+  // The adaptive pressure gradient changes form between steps (Stepper::choose_pressure_gradient).
+  void set_surface_without_column(bool without) { surface_without_column_ = without; }
 
   const WallSettings<D>& wall(int b) const {
     return walls_[particles_.wall_index[b - particles_.fluid_count]];
@@ -109,7 +113,7 @@ class WallModel {
     // down) the wall upwards by a fraction of g. The corrected gradient, which must be exact at
     // rest, keeps it.
     const double tangential =
-        increment || (surface_without_column_ && particles_.free_surface[a]) ? 0.0 : gravity.dot(tangential_offset);
+        increment || (surface_without_column_ && particles_.free_surface[a] == open_surface) ? 0.0 : gravity.dot(tangential_offset);
     return rho_a * (tangential + normal_mismatch * normal_offset / dt);
   }
 

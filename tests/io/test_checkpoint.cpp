@@ -52,6 +52,7 @@ TEST(Checkpoint, ReadsBackTheStateBitForBit) {
   state.next_frame = 0.123;
   state.opened = {true, false};
   state.resting_since = 0.01;
+  state.symmetric_gradient = !state.symmetric_gradient;
   const fs::path dir = scratch("checkpoint_roundtrip");
   write_checkpoint(dir / "a.ckpt", "square", sim->particles(), state);
   const auto back = read_checkpoint<2>(dir / "a.ckpt");
@@ -65,6 +66,7 @@ TEST(Checkpoint, ReadsBackTheStateBitForBit) {
   EXPECT_EQ(back.state.opened, state.opened);
   EXPECT_EQ(back.state.resting_since, 0.01);
   EXPECT_EQ(back.state.pressure_initialised, state.pressure_initialised);
+  EXPECT_EQ(back.state.symmetric_gradient, state.symmetric_gradient);
   EXPECT_EQ(q.fluid_count, p.fluid_count);
   EXPECT_TRUE(same_bits(q.position, p.position));
   EXPECT_TRUE(same_bits(q.velocity, p.velocity));

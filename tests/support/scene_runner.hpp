@@ -20,11 +20,14 @@ inline std::string scientific(double value) {
 
 inline std::string example_path(const std::string& name) { return std::string(FIBRESPH_SOURCE_DIR) + "/examples/" + name; }
 
-// The scheme that holds a mix at rest (docs/validation.md, "Arrest and volume"): the predictor carries the
-// pressure, the corrector takes the exact (kernel-corrected) gradient, and the PPE keeps the
-// packing (volume relaxation 0.01 s).
+// The scheme that holds a mix at rest and lets a flowing one stop (docs/validation.md, "Arrest and
+// volume"): the predictor carries the pressure; the corrector takes the exact (kernel-corrected)
+// gradient while the mix is calm and the symmetric one in violent flow (adaptive: a casting's pour,
+// which the corrected form alone does not survive); the PPE keeps the packing (volume relaxation
+// 0.01 s); air pockets enclosed by the mix keep the pressure around them.
 inline std::vector<std::string> arrest_scheme() {
-  return {"pressure.scheme=carried", "pressure.gradient=corrected", "pressure.volume_relaxation=0.01"};
+  return {"pressure.scheme=carried", "pressure.gradient=adaptive", "pressure.volume_relaxation=0.01",
+          "pressure.hold_enclosed_voids=true"};
 }
 
 template <int D>

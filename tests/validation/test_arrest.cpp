@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "postproc/casting_metrics.hpp"
+#include "sim/rest_criterion.hpp"
 #include "support/scene_runner.hpp"
 
 namespace fibresph {
@@ -205,6 +207,83 @@ TEST(Slump, StopsOnTheLubricationDeposit) {
   EXPECT_LE(std::abs(area_error), 0.01);
   EXPECT_GT(front, 0.8 * L);  // it spread (the column was 0.27 L wide)
 }
+
+// The paper's castings (examples/paper, at r0 = 10 mm) come to rest with the arrest scheme: two
+// that the corrected gradient alone blew up in their pour (session 16, docs/validation.md). At rest
+// means an rms speed below 1 mm/s for 0.2 s; the mix at rest keeps its volume, fills the mould, and the fibres lie where they lay when the mix first fell below the
+// rest criterion of before (1 cm/s for 0.2 s), so whichever criterion stops the run, the fibre
+// statistics are the same.
+struct FibreLayout {
+  double mean_abs_ex = 0.0, mean_abs_ey = 0.0, mean_height = 0.0;
+};
+
+FibreLayout fibre_layout(const ParticleSet<2>& q) {
+  FibreLayout f;
+  for (const auto& fibre : q.fibres) {
+    const Vec<2> a = q.position.col(fibre.first), b = q.position.col(fibre.second);
+    const Vec<2> e = (b - a).normalized();
+    f.mean_abs_ex += std::abs(e[0]);
+    f.mean_abs_ey += std::abs(e[1]);
+    f.mean_height += 0.5 * (a[1] + b[1]);
+  }
+  const double count = std::max<double>(1.0, q.fibres.size());
+  f.mean_abs_ex /= count;
+  f.mean_abs_ey /= count;
+  f.mean_height /= count;
+  return f;
+}
+
+class PaperCasting : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PaperCasting, ComesToRestKeepingItsVolumeAndItsFibres) {
+  auto scheme = testing::arrest_scheme();
+  scheme.insert(scheme.end(), {"resolution.r0=0.01", "time.rest_speed=0.001", "time.rest_duration=0.2", "time.end=5"});
+  const io::Scene scene = io::load_scene(testing::example_path(std::string("paper/") + GetParam() + ".json"), scheme);
+  auto setup = io::make_setup<2>(scene);
+  Simulation<2> sim(setup.settings, geometry::seed_particles(setup.seeding));
+  const postproc::CastingMetrics metrics(setup.seeding.casting, setup.seeding.r0, setup.seeding.layers,
+                                         setup.settings.domain.lower, setup.settings.domain.upper);
+  struct Watch : SimulationObserver<2> {
+    RestCriterion earlier{0.01, 0.2};
+    bool earlier_stopped = false;
+    FibreLayout at_earlier;
+    double worst_drift = 0.0, last_drift = 0.0, earlier_time = -1.0;
+    void on_step(const ParticleSet<2>& q, const StepRecord& r) override {
+      worst_drift = std::max(worst_drift, std::abs(r.volume_drift));
+      last_drift = r.volume_drift;
+      if (!earlier_stopped && earlier.update(r.time, r.rms_speed, false)) {
+        earlier_stopped = true;
+        earlier_time = r.time;
+        at_earlier = fibre_layout(q);
+      }
+    }
+  } watch;
+  const double mass = sim.particles().mass.head(sim.particles().fluid_count).sum();
+  ASSERT_NO_THROW(sim.run(watch));
+  const auto end = metrics.sample(sim.particles());
+  const FibreLayout at_rest = fibre_layout(sim.particles());
+  RecordProperty("rest_time", testing::scientific(sim.came_to_rest_at()));
+  RecordProperty("earlier_rest_time", testing::scientific(watch.earlier_time));
+  RecordProperty("volume_drift_at_rest", testing::scientific(watch.last_drift));
+  RecordProperty("worst_volume_drift", testing::scientific(watch.worst_drift));
+  RecordProperty("mould_fill_fraction", testing::scientific(end.mould_fill_fraction));
+  RecordProperty("hopper_mass_left", testing::scientific(end.hopper_mass / mass));
+  RecordProperty("fibre_ex_change", testing::scientific(at_rest.mean_abs_ex - watch.at_earlier.mean_abs_ex));
+  RecordProperty("fibre_height_change_r0", testing::scientific((at_rest.mean_height - watch.at_earlier.mean_height) / 0.01));
+  ASSERT_GT(sim.came_to_rest_at(), 0.0) << "the mix did not stop by t = 5 s";
+  ASSERT_TRUE(watch.earlier_stopped);
+  // At rest. In the pour the packing stretches by up to 1.8-2.5 % where the mix accelerates out of
+  // the hopper (3.2 % with the plain scheme), and relaxes within about 0.05 s (docs/validation.md).
+  EXPECT_LE(std::abs(watch.last_drift), 5e-3);
+  EXPECT_EQ(end.leaked, 0);
+  EXPECT_LE(end.hopper_mass, 0.01 * mass);
+  EXPECT_GE(end.mould_fill_fraction, 0.95);
+  EXPECT_NEAR(at_rest.mean_abs_ex, watch.at_earlier.mean_abs_ex, 0.02);
+  EXPECT_NEAR(at_rest.mean_abs_ey, watch.at_earlier.mean_abs_ey, 0.02);
+  EXPECT_NEAR(at_rest.mean_height, watch.at_earlier.mean_height, 0.2 * 0.01);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, PaperCasting, ::testing::Values("cutout_gap100_uhpscc1", "square_gap50_uhpscc1"));
 
 }  // namespace
 }  // namespace fibresph
