@@ -4,8 +4,12 @@
 // particle into a wall, and with its mass exact, for a stiff and a soft regularisation, a yield
 // stress so high that nothing flows, a paste a thousand times more viscous than the mix, an outlet
 // only 3 r0 wide and fibres at 10 % by volume. The dt reached and the solver iterations go to the
-// test's properties (ctest's XML) for the benchmark report.
+// test's properties (ctest's XML) for the benchmark report. Each case runs with the scene's own
+// (the paper's) pressure scheme, and all but one with the arrest scheme.
 #include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
 
 #include "postproc/casting_metrics.hpp"
 #include "support/hard_cases.hpp"
@@ -76,6 +80,26 @@ TEST_P(HardCases, RunToTheEndWithoutTrippingAGuard) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Casting, HardCases, ::testing::ValuesIn(testing::hard_cases()),
+    [](const auto& info) { return info.param.name; });
+
+// The same cases with the arrest scheme (tests/support/scene_runner.hpp), which a casting takes to
+// come to rest: its corrected gradient must hold wherever the mix is calm, its symmetric one
+// through the pour and the impact. All but the nearly inviscid mix (eta = 0.01 Pa s): with the
+// arrest scheme its impact splashes a drop over the mould wall, which falls out of the domain and
+// ends the run as unstable (at 0.49-0.58 s, with the volume relaxation or the held pockets alone
+// on top of the paper's scheme too; docs/validation.md). That case is open.
+std::vector<HardCase> with_arrest_scheme(const std::vector<HardCase>& cases) {
+  const auto scheme = testing::arrest_scheme();
+  std::vector<HardCase> arrest;
+  for (auto c : cases) {
+    if (c.name == "nearly_inviscid_eta_0_01") continue;
+    c.overrides.insert(c.overrides.begin(), scheme.begin(), scheme.end());
+    arrest.push_back(c);
+  }
+  return arrest;
+}
+
+INSTANTIATE_TEST_SUITE_P(ArrestScheme, HardCases, ::testing::ValuesIn(with_arrest_scheme(testing::hard_cases())),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace
