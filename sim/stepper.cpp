@@ -74,8 +74,7 @@ void Stepper<D>::choose_pressure_gradient() {
   const double rms = std::sqrt(sum / mass);
   if (symmetric_gradient_ && rms < settings_.calm_speed) symmetric_gradient_ = false;
   if (!symmetric_gradient_ && rms > 3.0 * settings_.calm_speed) symmetric_gradient_ = true;
-  pressure_.use_symmetric_gradient(symmetric_gradient_);
-  walls_.set_surface_without_column(symmetric_gradient_);
+  set_symmetric_gradient(symmetric_gradient_);
 }
 
 template <int D>
