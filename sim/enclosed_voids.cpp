@@ -1,5 +1,7 @@
 #include "sim/enclosed_voids.hpp"
 
+#include "sim/fluid_groups.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -116,20 +118,8 @@ template <int D>
 void EnclosedVoids<D>::set_pocket_pressures(ParticleSet<D>& particles, const NeighbourList<D>& neighbours) {
   const int n = particles.fluid_count;
   const auto& flag = particles.free_surface;
-  pocket_.resize(n);
-  for (int a = 0; a < n; ++a) pocket_[a] = a;
-  auto root = [&](int a) {
-    while (pocket_[a] != a) a = pocket_[a] = pocket_[pocket_[a]];
-    return a;
-  };
-  for (int a = 0; a < n; ++a)
-    if (flag[a] == enclosed_surface)
-      for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
-        const int b = neighbours.neighbour(p);
-        if (b >= n || flag[b] != enclosed_surface) continue;
-        const int ra = root(a), rb = root(b);
-        if (ra != rb) pocket_[std::max(ra, rb)] = std::min(ra, rb);
-      }
+  connected_groups(neighbours, n, pocket_, [&](int a) { return flag[a] == enclosed_surface; });
+  auto root = [&](int a) { return pocket_[a]; };
   sum_.assign(n, 0.0);
   count_.assign(n, 0.0);
   for (int a = 0; a < n; ++a)

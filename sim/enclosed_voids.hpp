@@ -49,7 +49,7 @@ class EnclosedVoids {
   void set_pocket_pressures(ParticleSet<D>& particles, const NeighbourList<D>& neighbours);
   std::vector<std::uint8_t> cell_;  // empty, occupied, open air
   std::vector<long> queue_;
-  std::vector<int> pocket_;         // union-find over enclosed-surface particles
+  std::vector<int> pocket_;         // each enclosed-surface particle's pocket (sim/fluid_groups)
   std::vector<double> sum_, count_;
 };
 

@@ -1,6 +1,7 @@
 #include "sim/pressure.hpp"
 
 #include "sim/enclosed_voids.hpp"
+#include "sim/fluid_groups.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -87,20 +88,9 @@ PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const Nei
   // closed group's right-hand side is made compatible (its volume-weighted mean removed, every
   // sweep), and a weak tie to the previous pressure, 1e-6 of the diagonal, fixes its level at the
   // old mean without a point source. Groups come from union-find over fluid pairs.
-  std::vector<int> group(n);
-  for (int a = 0; a < n; ++a) group[a] = a;
-  auto root = [&](int a) {
-    while (group[a] != a) a = group[a] = group[group[a]];
-    return a;
-  };
-  for (int a = 0; a < n; ++a)
-    for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
-      const int b = neighbours.neighbour(p);
-      if (b < n) {
-        const int ra = root(a), rb = root(b);
-        if (ra != rb) group[std::max(ra, rb)] = std::min(ra, rb);
-      }
-    }
+  std::vector<int> group;
+  connected_groups(neighbours, n, group, [](int) { return true; });
+  auto root = [&](int a) { return group[a]; };
   std::vector<char> open(n, 0);
   for (int a = 0; a < n; ++a)
     if (particles.free_surface[a]) open[root(a)] = 1;

@@ -1,0 +1,33 @@
+#pragma once
+// Connected groups of fluid particles: union-find over the neighbour list's fluid pairs. After it,
+// group[a] is the smallest index in a's group. Only pairs whose two particles both satisfy
+// joins(index) link; a particle that does not is a group of its own. Serves the PPE's closed
+// groups (sim/pressure.cpp) and the air pockets (sim/enclosed_voids.cpp).
+#include <algorithm>
+#include <vector>
+
+#include "sim/neighbours.hpp"
+
+namespace fibresph {
+
+template <int D, class Joins>
+void connected_groups(const NeighbourList<D>& neighbours, int fluid_count, std::vector<int>& group, Joins joins) {
+  group.resize(fluid_count);
+  for (int a = 0; a < fluid_count; ++a) group[a] = a;
+  auto root = [&](int a) {
+    while (group[a] != a) a = group[a] = group[group[a]];
+    return a;
+  };
+  for (int a = 0; a < fluid_count; ++a) {
+    if (!joins(a)) continue;
+    for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
+      const int b = neighbours.neighbour(p);
+      if (b >= fluid_count || !joins(b)) continue;
+      const int ra = root(a), rb = root(b);
+      if (ra != rb) group[std::max(ra, rb)] = std::min(ra, rb);
+    }
+  }
+  for (int a = 0; a < fluid_count; ++a) group[a] = root(a);
+}
+
+}  // namespace fibresph
