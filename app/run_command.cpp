@@ -95,6 +95,12 @@ class RunFolderWriter final : public SimulationObserver<D> {
     progress_.message("fibresph: warning: " + what);
     ++retries_;
   }
+  void on_spill(const std::string& what) override {
+    // A splash can spill in many steps: the first few are told, the rest are in metrics.csv.
+    constexpr int told = 5;
+    if (spills_ < told) progress_.message("fibresph: note: " + what);
+    if (++spills_ == told) progress_.message("fibresph: note: further spills are counted in metrics.csv (spilled_fraction) only");
+  }
   int retries() const { return retries_; }
   const io::ParticleSeries& series() const { return series_; }
   const fs::path& last_checkpoint() const { return last_checkpoint_path_; }
@@ -114,6 +120,7 @@ class RunFolderWriter final : public SimulationObserver<D> {
   std::chrono::steady_clock::time_point last_checkpoint_ = std::chrono::steady_clock::now();
   fs::path last_checkpoint_path_;
   int retries_ = 0;
+  int spills_ = 0;
 };
 
 // DIR/instability.json: what went wrong, where, and the last good state of the particles named.
@@ -325,6 +332,8 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
   if (!options.quiet && simulation.came_to_rest_at() >= 0.0)
     std::printf("fibresph: the mix came to rest at t = %g s (rms speed below time.rest_speed = %g m/s for %g s)\n",
                 simulation.came_to_rest_at(), setup.settings.rest_speed, setup.settings.rest_duration);
+  if (!options.quiet && r.spilled_fraction > 0.0)
+    std::printf("fibresph: %.3g %% of the mix spilled out of the domain (domain.outflow = spill)\n", 100.0 * r.spilled_fraction);
   if (!options.quiet)
     std::printf("fibresph: done: %ld steps to t = %g s in %.1f s; ParaView files: %s (metrics: %s)\n", r.step, r.time,
                 r.wall_seconds, writer.series().pvd_path().c_str(), (dir / "metrics.csv").c_str());

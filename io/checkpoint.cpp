@@ -120,6 +120,8 @@ void write_checkpoint(const fs::path& path, const std::string& scene_name, const
   w.put(s.resting_since);
   w.put<std::uint8_t>(s.pressure_initialised);
   w.put<std::uint8_t>(s.symmetric_gradient);
+  w.put(s.spilled_mass);
+  w.put(s.start_mass);
   w.put(s.wall_seconds);
   w.put<std::int64_t>(p.fluid_count);
   w.put_matrix(p.position);
@@ -195,6 +197,8 @@ Checkpoint<D> read_checkpoint(const fs::path& path) {
   s.resting_since = r.get<double>();
   s.pressure_initialised = r.get<std::uint8_t>() != 0;
   s.symmetric_gradient = r.get<std::uint8_t>() != 0;
+  s.spilled_mass = r.get<double>();
+  s.start_mass = r.get<double>();
   s.wall_seconds = r.get<double>();
   auto& p = c.particles;
   p.fluid_count = static_cast<int>(r.get<std::int64_t>());

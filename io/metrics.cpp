@@ -15,7 +15,7 @@ namespace fibresph::io {
 
 const char* MetricsWriter::header() {
   return "time,step,dt,kinetic_energy,max_speed,ppe_iterations,ppe_residual,viscous_iterations,"
-         "free_surface_particles,wall_seconds,rms_speed,volume_drift\n";
+         "free_surface_particles,wall_seconds,rms_speed,volume_drift,spilled_fraction\n";
 }
 
 MetricsWriter::MetricsWriter(const std::filesystem::path& path, std::vector<std::string> extra_columns, bool append)
@@ -40,9 +40,10 @@ MetricsWriter::~MetricsWriter() {
 void MetricsWriter::write(const StepRecord& r, const std::vector<double>& extra) {
   if (extra.size() != extra_) throw std::logic_error("metrics row has the wrong number of extra values");
   char line[1024];
-  int length = std::snprintf(line, sizeof line, "%.10g,%ld,%.6g,%.8g,%.8g,%d,%.3e,%d,%d,%.3f,%.8g,%.4e", r.time, r.step,
+  int length = std::snprintf(line, sizeof line, "%.10g,%ld,%.6g,%.8g,%.8g,%d,%.3e,%d,%d,%.3f,%.8g,%.4e,%.4e", r.time, r.step,
                              r.dt, r.kinetic_energy, r.max_speed, r.ppe_iterations, r.ppe_residual,
-                             r.viscous_iterations, r.free_surface_count, r.wall_seconds, r.rms_speed, r.volume_drift);
+                             r.viscous_iterations, r.free_surface_count, r.wall_seconds, r.rms_speed, r.volume_drift,
+                             r.spilled_fraction);
   for (double value : extra)
     length += std::snprintf(line + length, sizeof line - length, ",%.8g", value);
   length += std::snprintf(line + length, sizeof line - length, "\n");

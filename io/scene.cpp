@@ -611,6 +611,7 @@ SceneSetup<D> make_setup(const Scene& scene) {
   c.max_speed = s["guards"]["max_speed"];
   c.step_retries = s["guards"]["retries"];
   c.energy_jump = s["guards"]["energy_jump"];
+  c.outflow_spills = s["domain"]["outflow"] == "spill";
   if (c.max_speed == 0.0) {
     double fastest = 0.0;
     for (const auto& f : s["fluid"]) fastest = std::max(fastest, v(f["velocity"]).norm());

@@ -96,7 +96,12 @@ std::vector<KeySpec> build() {
       text("description", "", "Free text describing the scene."),
 
       vector("domain.min", json(), "m", "Lower corner of the simulation box (2 or 3 numbers; sets the dimension)."),
-      vector("domain.max", json(), "m", "Upper corner of the simulation box. A fluid particle leaving it ends the run (exit 3)."),
+      vector("domain.max", json(), "m", "Upper corner of the simulation box."),
+      choice("domain.outflow", "stop", {"stop", "spill"},
+             "What becomes of mix that leaves the box across a side that is not periodic. stop: it ends the run as unstable (exit 3), "
+             "since a step that blows up throws particles out of the box. spill: it has left the model (a splash over a mould's rim); "
+             "it is taken out, a fibre with it when one of its ends leaves, and counted in metrics.csv's spilled_fraction, and the run "
+             "goes on; a blow-up is then caught only by the other guards (the paper scenes take it)."),
       {"domain.periodic", KeyType::flags, json(), false, {}, {}, false, {}, "",
        "Per axis, true for a periodic axis (default all false). Its length must be a whole number of r0 "
        "and at least two kernel supports."},
@@ -220,7 +225,7 @@ std::vector<KeySpec> build() {
       number("pressure.free_surface_threshold", 0.0, "-",
              "Free surface where div r is below this; 0 = 1.5 (2D) / 2.4 (3D) (Lind et al. 2012).", 0.0, 3.0),
       boolean("pressure.hold_enclosed_voids", false,
-              "A pocket of air enclosed by the mix keeps the pressure of the mix around it: only free-surface particles whose empty side is connected to the outside get p = 0 (sim/enclosed_voids.hpp; frames mark the others free_surface = 2). Off, every pocket is at p = 0 and the mix around it flows in under its head (a settled casting kept creeping at 1-2 cm/s around them)."),
+              "A pocket of air enclosed by the mix keeps the pressure of the mix around it: only free-surface particles whose empty side is connected to the outside get p = 0 (sim/enclosed_voids.hpp; frames mark the others free_surface = 2). Off, every pocket is at p = 0 and the mix around it flows in under its head, as the paper has it. In a splashing pour a pocket that bursts drops from the impact's pressure to 0 in one step and throws mix out (docs/validation.md), so the arrest scheme leaves this off."),
 
       number("guards.max_speed", 0.0, "m/s",
              "A fluid particle faster than this ends the run as unstable (exit 3); 0 = 10 x (sqrt(2 |g| L) + the fastest initial or wall speed), L the domain diagonal.",

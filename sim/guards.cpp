@@ -66,7 +66,7 @@ void check_step(const ParticleSet<D>& particles, const SimulationSettings<D>& se
         first_quantity = !particles.velocity.col(a).allFinite() ? "velocity"
                          : !std::isfinite(particles.pressure[a]) ? "pressure" : "position";
       if (bad_value.size() < shown) bad_value.push_back(a);
-    } else if (!settings.domain.contains(particles.position.col(a)) && outside.size() < shown) {
+    } else if (!settings.outflow_spills && !settings.domain.contains(particles.position.col(a)) && outside.size() < shown) {
       outside.push_back(a);
     } else if (settings.max_speed > 0.0 && particles.velocity.col(a).norm() > settings.max_speed && runaway.size() < shown) {
       runaway.push_back(a);

@@ -60,6 +60,86 @@ int ParticleSet<D>::remove_wall_particles(int wall) {
   return nb - kept;
 }
 
+namespace {
+// Drops the columns (entries) whose new_index is negative and closes the gap, in order; columns
+// past new_index's size (the boundary particles) all stay, shifted down.
+template <typename Array>
+void compact_columns(Array& a, const std::vector<int>& new_index, int removed) {
+  if (a.cols() == 0) return;
+  const auto marked = static_cast<Eigen::Index>(new_index.size());
+  Eigen::Index to = 0;
+  for (Eigen::Index from = 0; from < a.cols(); ++from) {
+    if (from < marked && new_index[from] < 0) continue;
+    if (to != from) a.col(to) = a.col(from);
+    ++to;
+  }
+  a.conservativeResize(a.rows(), a.cols() - removed);
+}
+template <typename T>
+void compact_entries(std::vector<T>& v, const std::vector<int>& new_index, int removed) {
+  if (v.empty()) return;
+  std::size_t to = 0;
+  for (std::size_t from = 0; from < v.size(); ++from) {
+    if (from < new_index.size() && new_index[from] < 0) continue;
+    v[to++] = v[from];
+  }
+  v.resize(v.size() - removed);
+}
+template <typename Vector>
+void compact_vector(Vector& v, const std::vector<int>& new_index, int removed) {
+  if (v.size() == 0) return;
+  Eigen::Index to = 0;
+  for (Eigen::Index from = 0; from < v.size(); ++from) {
+    if (from < static_cast<Eigen::Index>(new_index.size()) && new_index[from] < 0) continue;
+    v[to++] = v[from];
+  }
+  v.conservativeResize(v.size() - removed);
+}
+}  // namespace
+
+template <int D>
+int ParticleSet<D>::remove_fluid_particles(std::vector<char> leaving) {
+  const int n = fluid_count;
+  leaving.resize(n, 0);
+  // A fibre is a rigid pair: when one end leaves, the whole fibre goes.
+  for (const auto& f : fibres)
+    if (leaving[f.first] || leaving[f.second]) leaving[f.first] = leaving[f.second] = 1;
+  std::vector<int> new_index(n, -1);
+  int kept = 0;
+  for (int a = 0; a < n; ++a)
+    if (!leaving[a]) new_index[a] = kept++;
+  const int removed = n - kept;
+  if (removed == 0) return 0;
+
+  compact_columns(position, new_index, removed);
+  compact_columns(velocity, new_index, removed);
+  compact_vector(mass, new_index, removed);
+  compact_vector(density, new_index, removed);
+  compact_vector(pressure, new_index, removed);
+  compact_entries(kind, new_index, removed);
+  compact_vector(shear_rate, new_index, removed);
+  compact_vector(effective_viscosity, new_index, removed);
+  compact_entries(free_surface, new_index, removed);
+  compact_vector(surface_pressure, new_index, removed);
+  compact_columns(pressure_gradient, new_index, removed);
+  compact_columns(fibre_force, new_index, removed);
+
+  std::vector<FibrePair> staying;
+  for (const auto& f : fibres)
+    if (new_index[f.first] >= 0) staying.push_back({new_index[f.first], new_index[f.second], f.length});
+  fibres = std::move(staying);
+  fluid_count = kept;
+  if (fibres.empty()) {
+    fibre_id.clear();
+    fibre_force.resize(D, 0);
+  } else {
+    fibre_id.assign(kept, -1);
+    for (std::size_t f = 0; f < fibres.size(); ++f)
+      fibre_id[fibres[f].first] = fibre_id[fibres[f].second] = static_cast<int>(f);
+  }
+  return removed;
+}
+
 template struct ParticleSet<2>;
 template struct ParticleSet<3>;
 

@@ -59,6 +59,9 @@ struct ParticleSet {
   void finalise();
   // Takes out the boundary particles of one wall (a gate that opens); returns how many.
   int remove_wall_particles(int wall);
+  // Takes out the fluid particles marked in `leaving` (sized fluid_count; mix that has left the
+  // domain), and with a fibre end its whole fibre; returns how many particles went.
+  int remove_fluid_particles(std::vector<char> leaving);
 };
 
 }  // namespace fibresph

@@ -117,6 +117,9 @@ struct SimulationSettings {
   double max_speed = 0.0;  // a fluid particle faster than this ends the run as unstable; 0 = no limit
   int step_retries = 3;    // a failed step is taken again with dt halved, up to this many times
   double energy_jump = 1e3;  // kinetic energy growing by more than this factor in one step is unstable
+  // domain.outflow = spill: a mix particle that leaves the box across a side that is not periodic
+  // is spilled (taken out and counted, with its fibre) rather than the sign of an unstable step.
+  bool outflow_spills = false;
   double free_surface_threshold = 0.0;  // div r below this marks a free-surface particle; 0 = 1.5 (2D) / 2.4 (3D)
   bool hold_enclosed_voids = false;     // p = 0 only where the empty side is open (sim/enclosed_voids.hpp)
 

@@ -14,6 +14,7 @@ Simulation<D>::Simulation(SimulationSettings<D> settings, ParticleSet<D> particl
   double mass = 0.0;
   for (int a = 0; a < particles_.fluid_count; ++a) mass += particles_.mass[a];
   energy_floor_ = 0.5 * mass * settings_.gravity.norm() * settings_.r0;
+  start_mass_ = mass;
 }
 
 template <int D>
@@ -74,6 +75,7 @@ void Simulation<D>::guarded_step(double max_dt, SimulationObserver<D>* observer)
                << " m/s";
         throw InstabilityError(step_, time_, "kinetic energy jump", fastest, detail.str());
       }
+      spill_outflow(observer);
       return;
     } catch (const InstabilityError& error) {
       const double tried = time_ > before_step_.time ? time_ - before_step_.time : std::min(limit, before_step_.record.dt);
@@ -114,6 +116,7 @@ void Simulation<D>::fill_record(const StepReport& report) {
   record_.fibre_length_error = report.fibre_length_error;
   record_.fibre_solves = report.fibre_solves;
   record_.fibre_wall_contacts = report.fibre_wall_contacts;
+  record_.spilled_fraction = start_mass_ > 0.0 ? spilled_mass_ / start_mass_ : 0.0;
   record_.wall_seconds =
       wall_seconds_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
 }
@@ -151,7 +154,36 @@ StepRecord Simulation<D>::take_step(double max_dt) {
   ++step_;
   check_step(particles_, settings_, report, step_, time_);
   fill_record(report);
+  last_report_ = report;
   return record_;
+}
+
+template <int D>
+void Simulation<D>::spill_outflow(SimulationObserver<D>* observer) {
+  if (!settings_.outflow_spills) return;
+  std::vector<char> leaving(particles_.fluid_count, 0);
+  int outside = 0;
+  for (int a = 0; a < particles_.fluid_count; ++a)
+    if (!settings_.domain.contains(particles_.position.col(a))) leaving[a] = 1, ++outside;
+  if (outside == 0) return;
+  const int first = static_cast<int>(std::find(leaving.begin(), leaving.end(), 1) - leaving.begin());
+  const Vec<D> where = particles_.position.col(first);
+  double mass = particles_.mass.head(particles_.fluid_count).sum();
+  const std::size_t fibres = particles_.fibres.size();
+  const int removed = particles_.remove_fluid_particles(std::move(leaving));
+  mass -= particles_.mass.head(particles_.fluid_count).sum();
+  spilled_mass_ += mass;
+  stepper_.particles_changed();
+  fill_record(last_report_);
+  if (!observer) return;
+  std::ostringstream what;
+  what << "t = " << time_ << " s: " << removed << " mix particle" << (removed == 1 ? "" : "s");
+  if (fibres > particles_.fibres.size()) what << " (with " << fibres - particles_.fibres.size() << " fibre" << (fibres - particles_.fibres.size() == 1 ? "" : "s") << ")";
+  what << " left the domain, the first at (";
+  for (int k = 0; k < D; ++k) what << (k ? ", " : "") << where[k];
+  what << ") m, and " << (removed == 1 ? "is" : "are") << " counted as spilled: " << 100.0 * record_.spilled_fraction
+       << " % of the mix so far (domain.outflow = spill)";
+  observer->on_spill(what.str());
 }
 
 template <int D>
@@ -173,6 +205,8 @@ SimulationState Simulation<D>::state() const {
   s.resting_since = rest_.resting_since();
   s.pressure_initialised = stepper_.pressure_initialised();
   s.symmetric_gradient = stepper_.symmetric_gradient();
+  s.spilled_mass = spilled_mass_;
+  s.start_mass = start_mass_;
   s.wall_seconds = record_.wall_seconds;
   return s;
 }
@@ -187,6 +221,8 @@ void Simulation<D>::restore(const SimulationState& s) {
   rest_.restore(s.resting_since);
   stepper_.set_pressure_initialised(s.pressure_initialised);
   stepper_.set_symmetric_gradient(s.symmetric_gradient);
+  spilled_mass_ = s.spilled_mass;
+  if (s.start_mass > 0.0) start_mass_ = s.start_mass;
   wall_seconds_before_ = s.wall_seconds;
   started_ = std::chrono::steady_clock::now();
   resumed_ = true;

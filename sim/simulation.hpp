@@ -24,6 +24,7 @@ struct StepRecord {
   double fibre_length_error = 0.0;  // largest |L - L0| / L0 after the step
   int fibre_solves = 0;             // extra solves of the step for the penalty constraint
   int fibre_wall_contacts = 0;      // fibres moved out of a wall along their length
+  double spilled_fraction = 0.0;    // mix mass that has left the domain (domain.outflow = spill) / the mix's mass at the start
   double wall_seconds = 0.0;
 };
 
@@ -38,6 +39,8 @@ struct SimulationState {
   double resting_since = -1.0;
   bool pressure_initialised = false;
   bool symmetric_gradient = true;  // Stepper::symmetric_gradient (pressure.gradient = adaptive)
+  double spilled_mass = 0.0;        // mix mass taken out after leaving the domain, so far
+  double start_mass = 0.0;          // the mix's mass at the start (the spilled fraction's reference)
   double wall_seconds = 0.0;  // of the run so far, so that a resumed run's clock goes on
 };
 
@@ -55,6 +58,8 @@ class SimulationObserver {
   virtual bool stop_requested() { return false; }
   // A step failed a guard and is taken again with a smaller dt (what failed, and the new limit).
   virtual void on_retry(const std::string& what) { (void)what; }
+  // Mix left the domain and was taken out (domain.outflow = spill): how much, and where.
+  virtual void on_spill(const std::string& what) { (void)what; }
 };
 
 enum class RunEnd { end_time, at_rest, stopped };
@@ -112,6 +117,8 @@ class Simulation {
   void open_gates();
   double next_gate_time() const;
   void fill_record(const StepReport& report);
+  // domain.outflow = spill: takes out the mix that the accepted step moved out of the domain.
+  void spill_outflow(SimulationObserver<D>* observer);
 
   SimulationSettings<D> settings_;
   ParticleSet<D> particles_;
@@ -126,6 +133,9 @@ class Simulation {
   double next_frame_ = 0.0;
   Snapshot before_step_;
   double energy_floor_ = 0.0;  // kinetic energy of the mix moving at sqrt(|g| r0)
+  double start_mass_ = 0.0;    // of the mix
+  double spilled_mass_ = 0.0;  // of the mix, taken out after leaving the domain
+  StepReport last_report_;
   bool resumed_ = false;
   double wall_seconds_before_ = 0.0;  // of the run before it was resumed
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();

@@ -17,7 +17,7 @@ function(fibresph_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-fibresph_test(test_sim SOURCES sim/test_linear_solver.cpp sim/test_kernel.cpp sim/test_neighbours.cpp sim/test_rheology.cpp sim/test_rest_criterion.cpp sim/test_fibres.cpp sim/test_wall_clearance.cpp sim/test_time_step.cpp sim/test_enclosed_voids.cpp LIBS fibresph_sim)
+fibresph_test(test_sim SOURCES sim/test_linear_solver.cpp sim/test_kernel.cpp sim/test_neighbours.cpp sim/test_rheology.cpp sim/test_rest_criterion.cpp sim/test_fibres.cpp sim/test_wall_clearance.cpp sim/test_time_step.cpp sim/test_enclosed_voids.cpp sim/test_particles.cpp LIBS fibresph_sim)
 fibresph_test(test_geometry SOURCES geometry/test_solid_2d.cpp geometry/test_solid_3d.cpp geometry/test_casting.cpp geometry/test_fibre_seeding.cpp
               geometry/test_box_wall_seeding.cpp LIBS fibresph_postproc)
 fibresph_test(test_io SOURCES io/test_scene.cpp io/test_casting_scene.cpp io/test_mesh_scene.cpp io/test_vtk_writers.cpp io/test_command_line.cpp io/test_checkpoint.cpp io/test_scene_fuzz.cpp
@@ -26,7 +26,7 @@ add_dependencies(test_io fibresph)
 fibresph_test(test_validation LABEL validation
               SOURCES validation/test_poiseuille.cpp validation/test_hydrostatic.cpp validation/test_dam_break.cpp
                       validation/test_stiff_block.cpp validation/test_arrest.cpp validation/test_casting_fill.cpp
-                      validation/test_fibre_couette.cpp validation/test_hard_cases.cpp validation/test_determinism.cpp
+                      validation/test_fibre_couette.cpp validation/test_hard_cases.cpp validation/test_determinism.cpp validation/test_spill.cpp
               LIBS fibresph_io fibresph_postproc)
 fibresph_test(test_postproc SOURCES postproc/test_orientation_field.cpp postproc/test_fibre_statistics.cpp
                                     postproc/test_render_report.cpp

@@ -53,6 +53,8 @@ TEST(Checkpoint, ReadsBackTheStateBitForBit) {
   state.opened = {true, false};
   state.resting_since = 0.01;
   state.symmetric_gradient = !state.symmetric_gradient;
+  state.spilled_mass = 0.25;
+  state.start_mass = 3.5;
   const fs::path dir = scratch("checkpoint_roundtrip");
   write_checkpoint(dir / "a.ckpt", "square", sim->particles(), state);
   const auto back = read_checkpoint<2>(dir / "a.ckpt");
@@ -67,6 +69,8 @@ TEST(Checkpoint, ReadsBackTheStateBitForBit) {
   EXPECT_EQ(back.state.resting_since, 0.01);
   EXPECT_EQ(back.state.pressure_initialised, state.pressure_initialised);
   EXPECT_EQ(back.state.symmetric_gradient, state.symmetric_gradient);
+  EXPECT_EQ(back.state.spilled_mass, 0.25);
+  EXPECT_EQ(back.state.start_mass, 3.5);
   EXPECT_EQ(q.fluid_count, p.fluid_count);
   EXPECT_TRUE(same_bits(q.position, p.position));
   EXPECT_TRUE(same_bits(q.velocity, p.velocity));

@@ -24,10 +24,11 @@ inline std::string example_path(const std::string& name) { return std::string(FI
 // volume"): the predictor carries the pressure; the corrector takes the exact (kernel-corrected)
 // gradient while the mix is calm and the symmetric one in violent flow (adaptive: a casting's pour,
 // which the corrected form alone does not survive); the PPE keeps the packing (volume relaxation
-// 0.01 s); air pockets enclosed by the mix keep the pressure around them.
+// 0.01 s). Air pockets enclosed by the mix are free surfaces, as in the paper's scheme: holding
+// them at the pressure around them (pressure.hold_enclosed_voids) threw mix out of a splashing
+// pour as the pockets burst (docs/validation.md).
 inline std::vector<std::string> arrest_scheme() {
-  return {"pressure.scheme=carried", "pressure.gradient=adaptive", "pressure.volume_relaxation=0.01",
-          "pressure.hold_enclosed_voids=true"};
+  return {"pressure.scheme=carried", "pressure.gradient=adaptive", "pressure.volume_relaxation=0.01"};
 }
 
 template <int D>
