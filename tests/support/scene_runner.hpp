@@ -31,6 +31,11 @@ inline std::vector<std::string> arrest_scheme() {
   return {"pressure.scheme=carried", "pressure.gradient=adaptive", "pressure.volume_relaxation=0.01"};
 }
 
+// The paper's scheme (the program's defaults): the plain projection with the symmetric gradient.
+inline std::vector<std::string> paper_scheme() {
+  return {"pressure.scheme=plain", "pressure.gradient=symmetric", "pressure.volume_relaxation=0"};
+}
+
 template <int D>
 std::unique_ptr<Simulation<D>> make_simulation(const std::string& example, const std::vector<std::string>& overrides = {}) {
   const io::Scene scene = io::load_scene(example_path(example), overrides);

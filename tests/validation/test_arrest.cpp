@@ -208,9 +208,11 @@ TEST(Slump, StopsOnTheLubricationDeposit) {
   EXPECT_GT(front, 0.8 * L);  // it spread (the column was 0.27 L wide)
 }
 
-// The paper's castings (examples/paper, at r0 = 10 mm) come to rest with the arrest scheme: two
-// that the corrected gradient alone blew up in their pour (session 16, docs/validation.md). At rest
-// means an rms speed below 1 mm/s for 0.2 s; the mix at rest keeps its volume, fills the mould, and the fibres lie where they lay when the mix first fell below the
+// The paper's castings (examples/paper, at r0 = 10 mm) come to rest with the arrest scheme, which
+// the scenes take (the test names it, and the rest criterion, so that it stays a test of that
+// scheme): two that the corrected gradient alone blew up in their pour (session 16,
+// docs/validation.md). At rest means an rms speed below 1 mm/s for 0.2 s; the mix at rest keeps
+// its volume, fills the mould, and the fibres lie where they lay when the mix first fell below the
 // rest criterion of before (1 cm/s for 0.2 s), so whichever criterion stops the run, the fibre
 // statistics are the same.
 struct FibreLayout {

@@ -6,7 +6,7 @@
 // stress so high that nothing flows, a paste a thousand times more viscous than the mix, an outlet
 // only 3 r0 wide and fibres at 10 % by volume. The dt reached and the solver iterations go to the
 // test's properties (ctest's XML) for the benchmark report. Each case runs with the scene's own
-// (the paper's) pressure scheme, and all but one with the arrest scheme.
+// pressure scheme (the arrest scheme) and with the paper's.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -89,20 +89,19 @@ TEST_P(HardCases, RunToTheEndWithoutTrippingAGuard) {
 INSTANTIATE_TEST_SUITE_P(Casting, HardCases, ::testing::ValuesIn(testing::hard_cases()),
     [](const auto& info) { return info.param.name; });
 
-// The same cases with the arrest scheme (tests/support/scene_runner.hpp), which a casting takes to
-// come to rest: its corrected gradient must hold wherever the mix is calm, its symmetric one
-// through the pour and the impact.
-std::vector<HardCase> with_arrest_scheme(const std::vector<HardCase>& cases) {
-  const auto scheme = testing::arrest_scheme();
-  std::vector<HardCase> arrest;
+// The same cases with the paper's pressure scheme (tests/support/scene_runner.hpp), which the
+// scenes took before the arrest scheme and a user can still choose.
+std::vector<HardCase> with_paper_scheme(const std::vector<HardCase>& cases) {
+  const auto scheme = testing::paper_scheme();
+  std::vector<HardCase> paper;
   for (auto c : cases) {
     c.overrides.insert(c.overrides.begin(), scheme.begin(), scheme.end());
-    arrest.push_back(c);
+    paper.push_back(c);
   }
-  return arrest;
+  return paper;
 }
 
-INSTANTIATE_TEST_SUITE_P(ArrestScheme, HardCases, ::testing::ValuesIn(with_arrest_scheme(testing::hard_cases())),
+INSTANTIATE_TEST_SUITE_P(PaperScheme, HardCases, ::testing::ValuesIn(with_paper_scheme(testing::hard_cases())),
     [](const auto& info) { return info.param.name; });
 
 }  // namespace
