@@ -1,5 +1,7 @@
 #include "sim/particles.hpp"
 
+#include <type_traits>
+
 namespace fibresph {
 
 const char* to_string(ParticleKind kind) {
@@ -62,38 +64,37 @@ int ParticleSet<D>::remove_wall_particles(int wall) {
 
 namespace {
 // Drops the columns (entries) whose new_index is negative and closes the gap, in order; columns
-// past new_index's size (the boundary particles) all stay, shifted down.
+// past new_index's size (the boundary particles) all stay, shifted down. An empty array (one the
+// scene does not use) stays empty.
 template <typename Array>
-void compact_columns(Array& a, const std::vector<int>& new_index, int removed) {
-  if (a.cols() == 0) return;
+void compact(Array& a, const std::vector<int>& new_index, int removed) {
   const auto marked = static_cast<Eigen::Index>(new_index.size());
-  Eigen::Index to = 0;
-  for (Eigen::Index from = 0; from < a.cols(); ++from) {
-    if (from < marked && new_index[from] < 0) continue;
-    if (to != from) a.col(to) = a.col(from);
-    ++to;
+  auto dropped = [&](Eigen::Index from) { return from < marked && new_index[from] < 0; };
+  if constexpr (std::is_base_of_v<Eigen::DenseBase<Array>, Array>) {
+    if (a.size() == 0) return;
+    constexpr bool vector = Array::ColsAtCompileTime == 1;  // else one column per particle
+    const Eigen::Index count = vector ? a.size() : a.cols();
+    Eigen::Index to = 0;
+    for (Eigen::Index from = 0; from < count; ++from) {
+      if (dropped(from)) continue;
+      if constexpr (vector) a[to] = a[from];
+      else a.col(to) = a.col(from);
+      ++to;
+    }
+    if constexpr (vector) a.conservativeResize(count - removed);
+    else a.conservativeResize(a.rows(), count - removed);
+  } else {
+    if (a.empty()) return;
+    std::size_t to = 0;
+    for (std::size_t from = 0; from < a.size(); ++from)
+      if (!dropped(static_cast<Eigen::Index>(from))) a[to++] = a[from];
+    a.resize(a.size() - removed);
   }
-  a.conservativeResize(a.rows(), a.cols() - removed);
 }
-template <typename T>
-void compact_entries(std::vector<T>& v, const std::vector<int>& new_index, int removed) {
-  if (v.empty()) return;
-  std::size_t to = 0;
-  for (std::size_t from = 0; from < v.size(); ++from) {
-    if (from < new_index.size() && new_index[from] < 0) continue;
-    v[to++] = v[from];
-  }
-  v.resize(v.size() - removed);
-}
-template <typename Vector>
-void compact_vector(Vector& v, const std::vector<int>& new_index, int removed) {
-  if (v.size() == 0) return;
-  Eigen::Index to = 0;
-  for (Eigen::Index from = 0; from < v.size(); ++from) {
-    if (from < static_cast<Eigen::Index>(new_index.size()) && new_index[from] < 0) continue;
-    v[to++] = v[from];
-  }
-  v.conservativeResize(v.size() - removed);
+
+template <typename... Arrays>
+void compact_all(const std::vector<int>& new_index, int removed, Arrays&... arrays) {
+  (compact(arrays, new_index, removed), ...);
 }
 }  // namespace
 
@@ -111,18 +112,10 @@ int ParticleSet<D>::remove_fluid_particles(std::vector<char> leaving) {
   const int removed = n - kept;
   if (removed == 0) return 0;
 
-  compact_columns(position, new_index, removed);
-  compact_columns(velocity, new_index, removed);
-  compact_vector(mass, new_index, removed);
-  compact_vector(density, new_index, removed);
-  compact_vector(pressure, new_index, removed);
-  compact_entries(kind, new_index, removed);
-  compact_vector(shear_rate, new_index, removed);
-  compact_vector(effective_viscosity, new_index, removed);
-  compact_entries(free_surface, new_index, removed);
-  compact_vector(surface_pressure, new_index, removed);
-  compact_columns(pressure_gradient, new_index, removed);
-  compact_columns(fibre_force, new_index, removed);
+  // Every per-particle array, then the per-fluid ones.
+  compact_all(new_index, removed, position, velocity, mass, density, pressure, kind);
+  compact_all(new_index, removed, shear_rate, effective_viscosity, free_surface, surface_pressure, pressure_gradient,
+              fibre_force);
 
   std::vector<FibrePair> staying;
   for (const auto& f : fibres)
