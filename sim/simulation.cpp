@@ -161,12 +161,12 @@ StepRecord Simulation<D>::take_step(double max_dt) {
 template <int D>
 void Simulation<D>::spill_outflow(SimulationObserver<D>* observer) {
   if (!settings_.outflow_spills) return;
-  std::vector<char> leaving(particles_.fluid_count, 0);
-  int outside = 0;
-  for (int a = 0; a < particles_.fluid_count; ++a)
-    if (!settings_.domain.contains(particles_.position.col(a))) leaving[a] = 1, ++outside;
-  if (outside == 0) return;
-  const int first = static_cast<int>(std::find(leaving.begin(), leaving.end(), 1) - leaving.begin());
+  const int n = particles_.fluid_count;
+  int first = 0;
+  while (first < n && settings_.domain.contains(particles_.position.col(first))) ++first;
+  if (first == n) return;  // the usual step: nothing left, nothing allocated
+  std::vector<char> leaving(n, 0);
+  for (int a = first; a < n; ++a) leaving[a] = !settings_.domain.contains(particles_.position.col(a));
   const Vec<D> where = particles_.position.col(first);
   double mass = particles_.mass.head(particles_.fluid_count).sum();
   const std::size_t fibres = particles_.fibres.size();
