@@ -412,6 +412,10 @@ double fill_difference(const CastingHistory& run, const CastingHistory& ref) {
   return worst;
 }
 
+std::string casting_scene(const Options& options) {
+  return options.casting_scene.empty() ? testing::example_path("paper/square_gap50_uhpscc1.json") : options.casting_scene;
+}
+
 std::vector<Measurement> casting(const Options& options) {
   // 2 h < L: the fibre's ends may not be neighbours, so r0 < 30 mm / 2.6.
   const auto levels = r0_levels(options, {0.01, 0.005, 0.0025}, {0.01});
@@ -428,7 +432,7 @@ std::vector<Measurement> casting(const Options& options) {
   const int threads = *std::max_element(options.threads.begin(), options.threads.end());
   Measurement ref_row = reference_row("casting", "fill fraction vs t", "<|e_x|> at the end", reference_r0);
   const io::Scene ref_scene =
-      io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), {"resolution.r0=" + std::to_string(reference_r0)});
+      io::load_scene(casting_scene(options), {"resolution.r0=" + std::to_string(reference_r0)});
   CastingHistory ref;
   const auto source = options.references.find("casting");
   const bool from_folder = source != options.references.end() && std::filesystem::is_directory(source->second);
@@ -503,7 +507,7 @@ std::vector<Measurement> casting(const Options& options) {
     if (variant.extrapolate) {
       // dt <= alpha2 r0^2 rho / (eta + m tau0), about 1e-10 s: the first steps, extrapolated to the
       // reference's filling time.
-      const io::Scene scene = io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), overrides);
+      const io::Scene scene = io::load_scene(casting_scene(options), overrides);
       auto setup = io::make_setup<2>(scene);
       Simulation<2> sim(setup.settings, geometry::seed_particles(setup.seeding));
       Meter meter(t);
@@ -517,7 +521,7 @@ std::vector<Measurement> casting(const Options& options) {
     }
     Meter meter(t);
     const CastingHistory run =
-        cast(io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), overrides), meter, m);
+        cast(io::load_scene(casting_scene(options), overrides), meter, m);
     if (after_sweep)
       histories[key(variant.name, m.level, t)] = run;
     else

@@ -22,6 +22,9 @@ struct Options {
   // (bench/saved_reference), or for the casting a finished `fibresph run` folder of its scene at
   // the reference r0. A case not named here runs its reference.
   std::map<std::string, std::string> references;
+  // The casting case's scene file (empty: examples/paper/square_gap50_uhpscc1.json): another
+  // casting, or the same one at other settings (a shorter time.end for a quick look).
+  std::string casting_scene;
   // The casting's run folder may still be running: the sweep goes first, then the bench waits
   // for the run to finish (and gives up when it makes no progress for 10 minutes).
   bool wait_for_reference = false;

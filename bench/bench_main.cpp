@@ -5,14 +5,15 @@
 //
 //   fibresph-bench [--cases NAME,...] [--variants NAME,...] [--threads N,...] [--smallest]
 //                  [--explicit-steps N] [--levels R0,...] [--reference R0] [--reference-run PATH]...
-//                  [--wait-for-reference] [--save-references DIR] [--csv FILE] [--plots PREFIX]
-//                  [--markdown FILE] [--list]
+//                  [--wait-for-reference] [--casting-scene FILE] [--save-references DIR]
+//                  [--csv FILE] [--plots PREFIX] [--markdown FILE] [--list]
 // --levels and --reference set the r0 of the cases swept in r0 (dam_break, casting, peer_dam_break, scaling).
 // --reference-run PATH takes a case's reference instead of running it: from a saved reference file
 // (bench/references/, written by --save-references DIR) of the case it names, or for the casting
 // from a finished `fibresph run` folder of its scene at the reference r0 (run, and resumed if need
 // be, outside the bench). Repeat it for several cases. --wait-for-reference lets that folder's run
 // still be running: the casting's sweep goes first, then the bench waits for the run to finish.
+// --casting-scene FILE: the casting case's scene (default examples/paper/square_gap50_uhpscc1.json).
 #include <omp.h>
 
 #include <algorithm>
@@ -48,8 +49,8 @@ std::vector<std::string> split(const std::string& list) {
                "fibresph-bench: %s\n"
                "usage: fibresph-bench [--cases NAME,...] [--variants NAME,...] [--threads N,...] [--smallest]\n"
                "                      [--explicit-steps N] [--levels R0,...] [--reference R0] [--reference-run PATH]...\n"
-               "                      [--wait-for-reference] [--save-references DIR] [--csv FILE] [--plots PREFIX]\n"
-               "                      [--markdown FILE] [--list]\n",
+               "                      [--wait-for-reference] [--casting-scene FILE] [--save-references DIR]\n"
+               "                      [--csv FILE] [--plots PREFIX] [--markdown FILE] [--list]\n",
                problem.c_str());
   std::exit(2);
 }
@@ -104,6 +105,9 @@ int main(int argc, char** argv) {
       options.reference_r0 = positive_number(argv[++i], "--reference");
     } else if (a == "--reference-run" && has_value) {
       reference_paths.push_back(argv[++i]);
+    } else if (a == "--casting-scene" && has_value) {
+      options.casting_scene = argv[++i];
+      if (!std::filesystem::is_regular_file(options.casting_scene)) usage("--casting-scene " + options.casting_scene + ": no such file");
     } else if (a == "--wait-for-reference") {
       options.wait_for_reference = true;
     } else if (a == "--save-references" && has_value) {

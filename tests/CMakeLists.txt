@@ -1,8 +1,10 @@
 include(GoogleTest)
 
-# One executable per room; the physics benchmarks of VALIDATION.md carry the label "validation".
+# One executable per room; the physics benchmarks of VALIDATION.md carry the label "validation",
+# those of them named in LONG (gtest filter patterns) "validation_long" instead (one label: ctest's
+# -L and -LE take regular expressions, so -L validation runs both and -LE long leaves these out).
 function(fibresph_test name)
-  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS;LONG" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
@@ -14,8 +16,27 @@ function(fibresph_test name)
   endif()
   # One OpenMP thread per test: ctest runs tests side by side, and oversubscribed OpenMP threads
   # spin-wait each other into a several-fold slowdown.
-  gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
+  set(properties ENVIRONMENT "OMP_NUM_THREADS=1")
+  if(T_LONG)
+    list(JOIN T_LONG ":" long_filter)
+    gtest_discover_tests(${name} TEST_FILTER "-${long_filter}" PROPERTIES LABELS "${labels}" ${properties} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} TEST_FILTER "${long_filter}" PROPERTIES LABELS "${labels}_long" ${properties} DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" ${properties} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
+
+# The longest validation runs (17 runs, 0.5-5.5 min each, 35 min of one core in all; docs/validation.md,
+# "Test cost"), which CI leaves out (.ci/run) to keep within its time: the hard cases with the
+# paper's pressure scheme, and with the scenes' those with fibres at 10 % by volume, the 300 mm drop
+# and the outlet 3 r0 wide; the 3D tank held for t sqrt(g/H) = 50; the 3D mesh-mould fill; the penalty
+# fibres' Jeffery orbit and cut-out casting; the block at the stiffest regularisation; the slump on
+# its lubrication deposit. ctest -L long runs them; ./scripts/test.sh runs every test.
+set(long_validation "PaperScheme/HardCases.*" "Casting/HardCases.*/fibres_at_10_percent" "Casting/HardCases.*/drop_300_mm"
+                    "Casting/HardCases.*/outlet_3_r0_wide" "HydrostaticTank.StaysAtRest3D"
+                    "CastingFill3D.MixFillsAMeshMouldWithoutLeaking" "Constraint/FibreCouette.*/penalty"
+                    "PenaltyConstraint.HoldsEveryFibreThroughTheCoarseCutOutCasting"
+                    "Regularisation/StiffBlock.StaysAtRest/m1e7" "Slump.StopsOnTheLubricationDeposit")
 
 fibresph_test(test_sim SOURCES sim/test_linear_solver.cpp sim/test_kernel.cpp sim/test_neighbours.cpp sim/test_rheology.cpp sim/test_rest_criterion.cpp sim/test_fibres.cpp sim/test_wall_clearance.cpp sim/test_time_step.cpp sim/test_enclosed_voids.cpp sim/test_particles.cpp LIBS fibresph_sim)
 fibresph_test(test_geometry SOURCES geometry/test_solid_2d.cpp geometry/test_solid_3d.cpp geometry/test_casting.cpp geometry/test_fibre_seeding.cpp
@@ -27,7 +48,7 @@ fibresph_test(test_validation LABEL validation
               SOURCES validation/test_poiseuille.cpp validation/test_hydrostatic.cpp validation/test_dam_break.cpp
                       validation/test_stiff_block.cpp validation/test_arrest.cpp validation/test_casting_fill.cpp
                       validation/test_fibre_couette.cpp validation/test_hard_cases.cpp validation/test_determinism.cpp validation/test_spill.cpp
-              LIBS fibresph_io fibresph_postproc)
+              LIBS fibresph_io fibresph_postproc LONG ${long_validation})
 fibresph_test(test_postproc SOURCES postproc/test_orientation_field.cpp postproc/test_fibre_statistics.cpp
                                     postproc/test_render_report.cpp
               LIBS fibresph_render ${VTK_LIBRARIES})
@@ -38,7 +59,8 @@ add_test(NAME Bench.SmallestSuiteWritesItsTablesAndPlots
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_smallest.sh $<TARGET_FILE:fibresph-bench>)
 set_tests_properties(Bench.SmallestSuiteWritesItsTablesAndPlots PROPERTIES LABELS unit ENVIRONMENT "OMP_NUM_THREADS=1")
 # The casting's reference read from a run folder, from a saved file and from a run still running
-# (--wait-for-reference), and the peers' dam break's saved one (about 90 s: six castings at r0 = 10 mm).
+# (--wait-for-reference), and the peers' dam break's saved one (six castings at r0 = 10 mm cut off at
+# 0.3 s, about 80 s).
 add_test(NAME Bench.ReferenceFromARunFolderOrASavedFile
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_reference_run.sh $<TARGET_FILE:fibresph> $<TARGET_FILE:fibresph-bench>
                  ${PROJECT_SOURCE_DIR})

@@ -7,16 +7,20 @@
 # starts, with --wait-for-reference. A folder or file of another r0, a stopped run, a file of
 # another case, a file that is not JSON and no folder or file at all are refused with a message
 # naming the folder or file, before anything is run.
+# The casting is the paper's square one cut off at 0.3 s (--casting-scene), a third full: what is
+# checked is how a reference is found and read, not the casting's rest (tests/validation do that).
 # Usage: bench_reference_run.sh FIBRESPH FIBRESPH_BENCH SOURCE_DIR
 set -euo pipefail
 fibresph=$1
 bench=$2
-scene=$3/examples/paper/square_gap50_uhpscc1.json
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
+scene=$dir/square_to_0.3s.json
+sed 's/"end": 6.0/"end": 0.3/' "$3/examples/paper/square_gap50_uhpscc1.json" > "$scene"
+grep -q '"end": 0.3' "$scene"
 "$fibresph" run "$scene" --out "$dir/ref" --threads 1 --quiet --set resolution.r0=0.01
 run_bench() {
-  "$bench" --cases casting --variants default --threads 1 --levels 0.01 --csv "$dir/bench.csv" --plots "$dir/plot-" "$@"
+  "$bench" --cases casting --casting-scene "$scene" --variants default --threads 1 --levels 0.01 --csv "$dir/bench.csv" --plots "$dir/plot-" "$@"
 }
 # The row of `variant` in the case's CSV has errors (columns 17 and 19) of round-off.
 errors_are_round_off() {
@@ -68,10 +72,16 @@ sed 's/"case": "casting"/"case": "peer_dam_break"/' "$saved" > "$dir/other_case.
 expect_refused "is for case 'peer_dam_break', which is not run" --reference 0.01 --reference-run "$dir/other_case.json"
 head -c 200 "$saved" > "$dir/truncated.json"
 expect_refused "is not a saved reference\|is not JSON" --reference 0.01 --reference-run "$dir/truncated.json"
-# A run stopped by a signal (SIGTERM writes its checkpoint) has not finished.
-timeout -s TERM 4 "$fibresph" run "$scene" --out "$dir/stopped" --threads 1 --quiet --set resolution.r0=0.01 || true
+# A run stopped by a signal (SIGTERM writes its checkpoint) has not finished: stopped once it has
+# written a step (metrics.csv is written line by line, unbuffered).
+"$fibresph" run "$scene" --out "$dir/stopped" --threads 1 --quiet --set resolution.r0=0.01 &
+stopped=$!
+until [[ -f "$dir/stopped/metrics.csv" ]] && (($(wc -l < "$dir/stopped/metrics.csv") > 1)); do sleep 0.1; done
+kill -TERM "$stopped"
+wait "$stopped" || true
 expect_refused "has not finished" --reference 0.01 --reference-run "$dir/stopped"
 # Output places that cannot be written are refused before anything runs, not after the sweep.
 expect_refused "no such file" --reference 0.01 --reference-run "$saved" --markdown "$dir/none.md"
 expect_refused "cannot make the folder" --reference 0.01 --reference-run "$saved" --save-references "$scene"
+expect_refused "casting-scene $dir/none.json: no such file" --reference 0.01 --reference-run "$saved" --casting-scene "$dir/none.json"
 echo "bench --reference-run: ok"
