@@ -308,7 +308,7 @@ std::vector<Measurement> dam_break(const Options& options) {
   const auto levels = r0_levels(options, {0.01, 0.005, 0.0025}, {0.01});
   return sweep("dam_break", options, dam_break_variants(), levels, [&](const Variant& variant, double r0, int threads) {
     auto sim = testing::make_simulation<2>(
-        "dam_break_2d.json", joined({"time.end=1", "resolution.r0=" + std::to_string(r0)}, variant.overrides));
+        "dam_break_2d.json", joined({"time.end=1", io::assignment("resolution.r0", r0)}, variant.overrides));
     const double a = 0.1, time_scale = std::sqrt(2 * 9.81 / a);
     std::vector<double> T, Z;
     Meter meter(threads);
@@ -340,7 +340,7 @@ std::vector<Measurement> hydrostatic(const Options& options) {
   return sweep("hydrostatic", options, variants, levels, [&](const Variant& variant, int deep, int threads) {
     const double H = 0.4, g = 9.81, rho = 1000.0, r0 = H / deep;
     auto sim = testing::make_simulation<2>("hydrostatic_tank_2d.json",
-                                           joined({"resolution.r0=" + std::to_string(r0)}, variant.overrides));
+                                           joined({io::assignment("resolution.r0", r0)}, variant.overrides));
     const double time_scale = std::sqrt(H / g);
     double worst_speed = 0.0;
     Meter meter(threads);
@@ -432,7 +432,7 @@ std::vector<Measurement> casting(const Options& options) {
   const int threads = *std::max_element(options.threads.begin(), options.threads.end());
   Measurement ref_row = reference_row("casting", "fill fraction vs t", "<|e_x|> at the end", reference_r0);
   const io::Scene ref_scene =
-      io::load_scene(casting_scene(options), {"resolution.r0=" + std::to_string(reference_r0)});
+      io::load_scene(casting_scene(options), {io::assignment("resolution.r0", reference_r0)});
   CastingHistory ref;
   const auto source = options.references.find("casting");
   const bool from_folder = source != options.references.end() && std::filesystem::is_directory(source->second);
@@ -503,7 +503,7 @@ std::vector<Measurement> casting(const Options& options) {
     m.level = r0_text(r0);
     m.error_name = "fill fraction vs t";
     m.error2_name = "<|e_x|> at the end";
-    const auto overrides = joined({"resolution.r0=" + std::to_string(r0)}, variant.overrides);
+    const auto overrides = joined({io::assignment("resolution.r0", r0)}, variant.overrides);
     if (variant.extrapolate) {
       // dt <= alpha2 r0^2 rho / (eta + m tau0), about 1e-10 s: the first steps, extrapolated to the
       // reference's filling time.
@@ -566,7 +566,7 @@ struct PeerResult {
 };
 
 PeerResult peer_run(const std::vector<std::string>& overrides, double r0, Meter& meter, Measurement& m) {
-  auto sim = testing::make_simulation<2>("dam_break_peer_2d.json", joined({"resolution.r0=" + std::to_string(r0)}, overrides));
+  auto sim = testing::make_simulation<2>("dam_break_peer_2d.json", joined({io::assignment("resolution.r0", r0)}, overrides));
   PeerResult result;
   const double far_wall = 4.0 - 2.0 * r0;
   double last_time = 0.0, last_front = 1.5;
@@ -604,7 +604,7 @@ std::vector<Measurement> peer_dam_break(const Options& options) {
   // take hours more. The CFL coefficient stays the scene's 0.1.
   const std::vector<std::string> one_sweep = {"pressure.solver=amg_pcg", "pressure.laplacian_correction=false"};
   const io::Scene ref_scene = io::load_scene(testing::example_path("dam_break_peer_2d.json"),
-                                             joined({"resolution.r0=" + std::to_string(reference_r0)}, one_sweep));
+                                             joined({io::assignment("resolution.r0", reference_r0)}, one_sweep));
   PeerResult ref;
   SavedReference saved;
   if (const auto source = options.references.find("peer_dam_break"); source != options.references.end()) {
@@ -675,7 +675,7 @@ std::vector<Measurement> scaling(const Options& options) {
     double timed = 0.0;
     while (runs.empty() || (timed < 2.0 && runs.size() < 9)) {
       auto sim = testing::make_simulation<2>(
-          "dam_break_peer_2d.json", joined({"resolution.r0=" + std::to_string(r0), room_for_1e6}, variant.overrides));
+          "dam_break_peer_2d.json", joined({io::assignment("resolution.r0", r0), room_for_1e6}, variant.overrides));
       omp_set_num_threads(threads);
       for (int s = 0; s < 2; ++s) sim->step(1.0);  // warm-up: first allocations, the initial pressure
       Measurement m;

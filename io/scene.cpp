@@ -456,6 +456,8 @@ int dimension_of(const std::string& source, const json& raw) {
 
 }  // namespace
 
+std::string assignment(const std::string& key, double value) { return key + "=" + json(value).dump(); }
+
 void apply_override(json& scene, const std::string& assignment, const std::string& source) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)

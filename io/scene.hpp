@@ -33,6 +33,10 @@ Scene load_run_scene(const std::string& path);
 Scene parse_scene(const std::string& text, const std::string& source = "<string>",
                   const std::vector<std::string>& overrides = {});
 
+// "key.path=value" with a number exact to the last bit (JSON's shortest form that reads back as
+// the same double; std::to_string keeps 6 decimals, so r0 = 0.0029625 would run at 0.002962).
+std::string assignment(const std::string& key, double value);
+
 // Applies one "key.path=value" override to raw scene JSON.
 void apply_override(nlohmann::json& scene, const std::string& assignment, const std::string& source);
 

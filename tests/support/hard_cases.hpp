@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "io/scene.hpp"
+
 namespace fibresph::testing {
 
 struct HardCase {
@@ -21,7 +23,7 @@ struct HardCase {
   // whole time is run, even where the mix rests), and r0 = 10 mm unless the case sets it.
   std::vector<std::string> run_overrides() const {
     auto all = overrides;
-    all.push_back("time.end=" + std::to_string(end));
+    all.push_back(io::assignment("time.end", end));
     all.push_back("time.rest_speed=0");
     if (std::none_of(all.begin(), all.end(), [](const std::string& o) { return o.rfind("resolution.r0", 0) == 0; }))
       all.push_back("resolution.r0=0.01");

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "io/scene.hpp"
+
 namespace fibresph::testing {
 
 struct PoiseuilleChannel {
@@ -18,12 +20,12 @@ struct PoiseuilleChannel {
   std::vector<std::string> overrides() const {
     const double length = 10 * r0();
     auto vec = [](double a, double b) { return "[" + std::to_string(a) + "," + std::to_string(b) + "]"; };
-    return {"resolution.r0=" + std::to_string(r0()),
+    return {io::assignment("resolution.r0", r0()),
             "domain.max=" + vec(length, 0.07),
             "walls.0.max=" + vec(length, H),
             "fluid.0.max=" + vec(length, H),
             "gravity=" + vec(body_force() / rho, 0.0),
-            "material.tau0=" + std::to_string(yield_stress)};
+            io::assignment("material.tau0", yield_stress)};
   }
 };
 

@@ -120,7 +120,7 @@ TEST(Cessation, BinghamStopsInFiniteTimeNewtonianDecaysExponentially) {
   auto run = [&](double yield_stress) {
     auto sim = testing::make_simulation<2>(
         "poiseuille_bingham_2d.json", {"gravity=[0,0]", "fluid.0.velocity=[" + std::to_string(U) + ",0]",
-                                       "material.tau0=" + std::to_string(yield_stress), "time.end=0.5",
+                                       io::assignment("material.tau0", yield_stress), "time.end=0.5",
                                        "time.dt_max=0.001"});
     Trace trace;
     sim->run(trace);

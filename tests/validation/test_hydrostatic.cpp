@@ -72,7 +72,7 @@ TEST(HydrostaticTank, StaysAtRestWithTheArrestScheme2D) {
 // lifted (time.pressure_coefficient = 10), and stays stable under the default 0.5.
 std::vector<std::string> symmetric_tank(double pressure_coefficient) {
   return {"pressure.scheme=plain", "pressure.gradient=symmetric", "time.force_coefficient=0.3",
-          "time.pressure_coefficient=" + std::to_string(pressure_coefficient)};
+          io::assignment("time.pressure_coefficient", pressure_coefficient)};
 }
 
 TEST(HydrostaticTank, SymmetricGradientNeedsItsPressureWaveLimit) {

@@ -90,7 +90,7 @@ TEST(Poiseuille, NavierSlipWallsMatchTheClosedForm) {
   constexpr double slip = 0.005, f = 16000.0;
   auto overrides = channel(40, 0.25, 0.0);
   overrides.push_back("walls.0.condition=navier_slip");
-  overrides.push_back("walls.0.slip_length=" + std::to_string(slip));
+  overrides.push_back(io::assignment("walls.0.slip_length", slip));
   auto sim = testing::make_simulation<2>("poiseuille_bingham_2d.json", overrides);
   sim->advance(1.5);
   const auto& q = sim->particles();
@@ -111,7 +111,7 @@ TEST(Poiseuille, NavierSlipWallsMatchTheClosedForm) {
 std::vector<std::string> friction_channel(double threshold) {
   auto overrides = channel(40, 0.25, 0.0);
   overrides.push_back("walls.0.condition=friction");
-  overrides.push_back("walls.0.friction_stress=" + std::to_string(threshold));
+  overrides.push_back(io::assignment("walls.0.friction_stress", threshold));
   return overrides;
 }
 
@@ -176,7 +176,7 @@ TEST_P(BinghamPoiseuilleFlow, MatchesTheRegularisedReference) {
   const auto c = GetParam();
   auto overrides = channel(c.across, c.xi, tau0);
   overrides.push_back("viscosity.pair_mean=" + c.pair_mean);
-  overrides.push_back("viscosity.stress_form_weight=" + std::to_string(c.stress_form_weight));
+  overrides.push_back(io::assignment("viscosity.stress_form_weight", c.stress_form_weight));
   auto sim = testing::make_simulation<2>("poiseuille_bingham_2d.json", overrides);
   sim->advance(1.0);
   const postproc::BinghamPoiseuille ref(tau0 / (c.xi * H), H, eta, tau0, m);

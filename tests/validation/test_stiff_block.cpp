@@ -13,7 +13,7 @@ namespace {
 class StiffBlock : public ::testing::TestWithParam<double> {};
 
 TEST_P(StiffBlock, StaysAtRest) {
-  auto sim = testing::make_simulation<2>("bingham_block_2d.json", {"material.m=" + std::to_string(GetParam())});
+  auto sim = testing::make_simulation<2>("bingham_block_2d.json", {io::assignment("material.m", GetParam())});
   const double H = 0.05, g = 9.81;
   const auto start = sim->particles().position;
   double worst_speed = 0.0;
@@ -38,12 +38,12 @@ TEST_P(StiffBlock, StaysAtRest) {
 TEST(SlumpingBlock, ComesToRestAndTheRunEndsThere) {
   constexpr double rest_speed = 1e-2, rest_duration = 0.1, end = 5.0;
   auto sim = testing::make_simulation<2>(
-      "bingham_block_2d.json", {"material.tau0=200", "resolution.r0=0.005", "time.end=" + std::to_string(end),
+      "bingham_block_2d.json", {"material.tau0=200", "resolution.r0=0.005", io::assignment("time.end", end),
                                 // a floor wide enough that the heap never reaches its side walls
                                 "walls.0.min=[-0.2,0]", "walls.0.max=[0.4,0.1]", "domain.min=[-0.25,-0.05]",
                                 "domain.max=[0.45,0.15]",
-                                "time.rest_speed=" + std::to_string(rest_speed),
-                                "time.rest_duration=" + std::to_string(rest_duration)});
+                                io::assignment("time.rest_speed", rest_speed),
+                                io::assignment("time.rest_duration", rest_duration)});
   struct Watch : SimulationObserver<2> {
     double top_speed = 0.0, last_rms = 0.0, slow_since = 0.0;
     void on_step(const ParticleSet<2>&, const StepRecord& r) override {
