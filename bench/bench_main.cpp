@@ -75,23 +75,27 @@ int positive_integer(const std::string& text, const std::string& option) {
   usage(option + " needs a positive integer, got '" + text + "'");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The command line, checked option by option (a malformed value ends the bench with its usage).
+struct CommandLine {
   bench::Options options;
-  options.threads = {omp_get_max_threads()};
   std::vector<std::string> names, reference_paths;
   std::string csv = "bench.csv", plots = "bench-", markdown_file;
+  bool list = false;
+};
+
+CommandLine parse_command_line(int argc, char** argv) {
+  CommandLine line;
+  auto& options = line.options;
+  options.threads = {omp_get_max_threads()};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
     if (a == "--smallest") {
       options.smallest = true;
     } else if (a == "--list") {
-      for (const auto& c : bench::cases()) std::printf("%-15s %s\n", c.name.c_str(), c.description.c_str());
-      return 0;
+      line.list = true;
     } else if (a == "--cases" && has_value) {
-      names = split(argv[++i]);
+      line.names = split(argv[++i]);
     } else if (a == "--variants" && has_value) {
       options.variants = split(argv[++i]);
     } else if (a == "--threads" && has_value) {
@@ -104,7 +108,7 @@ int main(int argc, char** argv) {
     } else if (a == "--reference" && has_value) {
       options.reference_r0 = positive_number(argv[++i], "--reference");
     } else if (a == "--reference-run" && has_value) {
-      reference_paths.push_back(argv[++i]);
+      line.reference_paths.push_back(argv[++i]);
     } else if (a == "--casting-scene" && has_value) {
       options.casting_scene = argv[++i];
       if (!std::filesystem::is_regular_file(options.casting_scene)) usage("--casting-scene " + options.casting_scene + ": no such file");
@@ -113,15 +117,30 @@ int main(int argc, char** argv) {
     } else if (a == "--save-references" && has_value) {
       options.save_references = argv[++i];
     } else if (a == "--csv" && has_value) {
-      csv = argv[++i];
+      line.csv = argv[++i];
     } else if (a == "--plots" && has_value) {
-      plots = argv[++i];
+      line.plots = argv[++i];
     } else if (a == "--markdown" && has_value) {
-      markdown_file = argv[++i];
+      line.markdown_file = argv[++i];
     } else {
       usage("unknown or incomplete argument '" + a + "'");
     }
   }
+  return line;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CommandLine line = parse_command_line(argc, argv);
+  if (line.list) {
+    for (const auto& c : bench::cases()) std::printf("%-15s %s\n", c.name.c_str(), c.description.c_str());
+    return 0;
+  }
+  auto& options = line.options;
+  const auto& names = line.names;
+  const auto& reference_paths = line.reference_paths;
+  const std::string csv = line.csv, plots = line.plots, markdown_file = line.markdown_file;
   if (options.threads.empty()) usage("--threads is empty");
   std::vector<bench::Case> chosen;
   for (const auto& c : bench::cases())
