@@ -4,7 +4,7 @@ include(GoogleTest)
 # those of them named in LONG (gtest filter patterns) "validation_long" instead (one label: ctest's
 # -L and -LE take regular expressions, so -L validation runs both and -LE long leaves these out).
 function(fibresph_test name)
-  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS;LONG" ${ARGN})
+  cmake_parse_arguments(T "" "LABEL;FIXTURE;FIXTURE_SETUP" "SOURCES;LIBS;LONG" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
@@ -13,6 +13,19 @@ function(fibresph_test name)
   set(labels unit)
   if(T_LABEL)
     set(labels ${T_LABEL})
+  endif()
+  if(T_FIXTURE)
+    # A run folder made once by the tests FIXTURE_SETUP names (a gtest filter) and read by the
+    # others, in FIBRESPH_${FIXTURE} (support/casting_run.hpp). These processes run no simulation
+    # themselves (the runs they start are given --threads 1), so the environment holds this one
+    # entry: gtest_discover_tests splits a list of two.
+    string(TOUPPER "FIBRESPH_${T_FIXTURE}" variable)
+    set(environment ENVIRONMENT "${variable}=${CMAKE_CURRENT_BINARY_DIR}/${T_FIXTURE}")
+    gtest_discover_tests(${name} TEST_FILTER "${T_FIXTURE_SETUP}"
+                         PROPERTIES LABELS "${labels}" ${environment} FIXTURES_SETUP ${T_FIXTURE} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} TEST_FILTER "-${T_FIXTURE_SETUP}"
+                         PROPERTIES LABELS "${labels}" ${environment} FIXTURES_REQUIRED ${T_FIXTURE} DISCOVERY_TIMEOUT 60)
+    return()
   endif()
   # One OpenMP thread per test: ctest runs tests side by side, and oversubscribed OpenMP threads
   # spin-wait each other into a several-fold slowdown.
@@ -50,9 +63,12 @@ fibresph_test(test_validation LABEL validation
                       validation/test_fibre_couette.cpp validation/test_hard_cases.cpp validation/test_determinism.cpp validation/test_spill.cpp
               LIBS fibresph_io fibresph_postproc LONG ${long_validation})
 fibresph_test(test_postproc SOURCES postproc/test_orientation_field.cpp postproc/test_fibre_statistics.cpp
-                                    postproc/test_render_report.cpp
               LIBS fibresph_render ${VTK_LIBRARIES})
-add_dependencies(test_postproc fibresph)
+# The tests that read a finished run folder: render, report, resume. They share one coarse casting
+# run, made once per ctest invocation by CastingRun.* (a ctest fixture) instead of once per test.
+fibresph_test(test_runs SOURCES io/test_casting_run.cpp io/test_resume.cpp postproc/test_render_report.cpp
+              LIBS fibresph_render fibresph_io ${VTK_LIBRARIES} FIXTURE casting_run FIXTURE_SETUP "CastingRun.*")
+add_dependencies(test_runs fibresph)
 
 # The benchmark suite at its smallest size: it runs and writes its CSV, plots and Markdown.
 add_test(NAME Bench.SmallestSuiteWritesItsTablesAndPlots

@@ -1,6 +1,6 @@
-// Pictures and the report of a run folder: a coarse casting with fibres is run once with the
-// command line; the images have the requested size and are not blank, the colour under known
-// particles is the colour map's, a run with no DISPLAY still renders (private Xvfb), and the
+// Pictures and the report of a run folder, the shared coarse casting with fibres
+// (support/casting_run.hpp): the images have the requested size and are not blank, the colour under
+// known particles is the colour map's, a run with no DISPLAY still renders (private Xvfb), and the
 // report references only files that exist and quotes the numbers of the CSV files.
 #include <gtest/gtest.h>
 
@@ -22,16 +22,14 @@
 #include "postproc/private_x_server.hpp"
 #include "postproc/render.hpp"
 #include "postproc/run_description.hpp"
+#include "support/casting_run.hpp"
 
 namespace fibresph::postproc {
 namespace {
 
 namespace fs = std::filesystem;
 
-int shell(const std::string& command) {
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using testing::shell;
 
 std::string binary() { return FIBRESPH_BINARY; }
 
@@ -40,13 +38,8 @@ class RunFolder : public ::testing::Test {
   // ctest runs each test in its own process, side by side: one folder per process.
   static fs::path dir() { return fs::temp_directory_path() / ("fibresph_test_render_run_" + std::to_string(::getpid())); }
   static void TearDownTestSuite() { fs::remove_all(dir()); }
-  static void SetUpTestSuite() {
-    fs::remove_all(dir());
-    const std::string scene = std::string(FIBRESPH_SOURCE_DIR) + "/examples/paper/square_gap50_uhpscc1.json";
-    ASSERT_EQ(shell(binary() + " run " + scene + " --out " + dir().string() +
-                    " --set resolution.r0=0.01 --set time.end=0.6 --set output.interval=0.1 --threads 1 --quiet"),
-              0);
-  }
+  // A copy: the tests write their pictures and the report into it.
+  static void SetUpTestSuite() { testing::copy_of_casting_run(dir()); }
 };
 
 struct Picture {
