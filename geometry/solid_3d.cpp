@@ -67,6 +67,10 @@ struct Solid3D::Impl {
     inside.reset();
     tree.reset();
   }
+  SurfacePoint surface_point(const Vec<3>& x, const Tree::Point_and_primitive_id& nearest) const {
+    const auto n = PMP::compute_face_normal(nearest.second, mesh);
+    return {vec(nearest.first), Vec<3>(n.x(), n.y(), n.z()), (vec(nearest.first) - x).norm(), std::size_t(nearest.second)};
+  }
 };
 
 Solid3D::Solid3D() : impl_(std::make_unique<Impl>()) {}
@@ -135,9 +139,13 @@ bool Solid3D::contains(const Vec<3>& x) const {
 
 SurfacePoint Solid3D::closest(const Vec<3>& x) const {
   if (empty()) throw std::logic_error("Solid3D::closest on an empty solid");
-  const auto [p, face] = impl_->query_tree().closest_point_and_primitive(point(x));
-  const auto n = PMP::compute_face_normal(face, impl_->mesh);
-  return {vec(p), Vec<3>(n.x(), n.y(), n.z()), (vec(p) - x).norm()};
+  return impl_->surface_point(x, impl_->query_tree().closest_point_and_primitive(point(x)));
+}
+
+SurfacePoint Solid3D::closest(const Vec<3>& x, const SurfacePoint& near) const {
+  if (empty()) throw std::logic_error("Solid3D::closest on an empty solid");
+  const Tree::Point_and_primitive_id hint(point(near.point), Mesh::Face_index(static_cast<Mesh::size_type>(near.face)));
+  return impl_->surface_point(x, impl_->query_tree().closest_point_and_primitive(point(x), hint));
 }
 
 }  // namespace fibresph::geometry

@@ -2,7 +2,8 @@
 // A 3D solid of the user's own shape: closed triangle meshes (STL, OFF, OBJ or PLY files) united
 // with CGAL's Polygon Mesh Processing corefinement, queried through an AABB tree (closest surface
 // point, so depth and wall normal) and a ray-shooting inside test. Only solid_3d.cpp includes
-// CGAL: a translation unit with corefinement and AABB trees takes about a minute to compile.
+// CGAL: a translation unit with corefinement and AABB trees takes three minutes to compile.
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <utility>
@@ -15,6 +16,7 @@ struct SurfacePoint {
   Vec<3> point;        // nearest point of the surface
   Vec<3> face_normal;  // outward unit normal of the triangle it lies on
   double distance = 0.0;
+  std::size_t face = 0;  // that triangle, for a query nearby to start from (closest(x, near))
 };
 
 class Solid3D {
@@ -43,6 +45,10 @@ class Solid3D {
   std::pair<Vec<3>, Vec<3>> bounding_box() const;
   bool contains(const Vec<3>& x) const;  // inside or on the surface
   SurfacePoint closest(const Vec<3>& x) const;
+  // The same, starting from a surface point found for a query near x: the search for a first
+  // candidate is skipped and the tree is pruned from its distance (points of a lattice queried
+  // in order). Where two triangles are equally near, either may be the one reported.
+  SurfacePoint closest(const Vec<3>& x, const SurfacePoint& near) const;
   double distance(const Vec<3>& x) const { return closest(x).distance; }
 
  private:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <unordered_map>
 
 namespace fibresph::geometry {
@@ -70,11 +71,20 @@ std::vector<WallSeed3D> seed_wall_layers_3d(const Solid3D& solid, double r0, int
   std::vector<std::vector<WallSeed3D>> candidates(layers), corner_points(layers);
   std::vector<long> slab(layers, 0);
   for (long i = first[0]; i <= last[0]; ++i)
-    for (long j = first[1]; j <= last[1]; ++j)
-      for (long k = first[2]; k <= last[2]; ++k) {
+    for (long j = first[1]; j <= last[1]; ++j) {
+      // A lower bound of the depth along the row: the distance to a surface changes by at most the
+      // step c from one point to the next, so points farther than the layers are passed over
+      // without a query (the same points are kept, at a fraction of the queries away from walls).
+      // Each query starts from the surface point of the one before it in the row.
+      double depth_bound = -thickness;
+      std::optional<SurfacePoint> previous;
+      for (long k = first[2]; k <= last[2]; ++k, depth_bound -= c) {
+        if (depth_bound > thickness * (1 + 1e-9)) continue;
         const Vec<3> x = origin + c * Vec<3>(i + 0.5, j + 0.5, k + 0.5);
         if (!inside_box(x)) continue;
-        const auto nearest = solid.closest(x);
+        const auto nearest = previous ? solid.closest(x, *previous) : solid.closest(x);
+        previous = nearest;
+        depth_bound = nearest.distance;
         if (nearest.distance >= thickness || !solid.contains(x)) continue;
         const int layer = std::min(layers - 1, static_cast<int>(std::floor(nearest.distance / r0)));
         ++slab[layer];
@@ -90,10 +100,11 @@ std::vector<WallSeed3D> seed_wall_layers_3d(const Solid3D& solid, double r0, int
         const Vec<3> y = nearest.point - (layer + 0.5) * r0 * towards;
         if (!inside_box(y)) continue;
         // Depth and normal again at the moved point: near an edge its nearest face may differ.
-        const auto moved = solid.closest(y);
+        const auto moved = solid.closest(y, nearest);
         if (moved.distance < 1e-6 * r0 || !solid.contains(y)) continue;
         candidates[layer].push_back({y, (moved.point - y) / moved.distance, moved.distance});
       }
+    }
   for (int layer = 0; layer < layers; ++layer) {
     const auto& layer_candidates = candidates[layer];
     const double wanted = static_cast<double>(slab[layer]) / (refine * refine * refine);
