@@ -8,9 +8,8 @@
 #include <sstream>
 
 #include "geometry/casting_2d.hpp"
-#include "geometry/fibre_seeding.hpp"
 #include "geometry/solid_3d.hpp"
-#include "geometry/solid_2d.hpp"
+#include "io/scene_internal.hpp"
 #include "io/scene_schema.hpp"
 #include "sim/kernel.hpp"
 
@@ -30,9 +29,15 @@ std::string show(const json& value) {
   return s.size() > 80 ? s.substr(0, 77) + "..." : s;
 }
 
-[[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& message) {
+}  // namespace
+
+void detail::fail(const std::string& source, const std::string& key, const std::string& message) {
   throw SceneError("scene '" + source + "': " + (key.empty() ? "" : "key '" + key + "': ") + message);
 }
+
+namespace {
+
+using detail::fail;
 
 // Checks one value against its spec; key is the concrete path (walls.0.min) for messages.
 void check_value(const std::string& source, const std::string& key, const KeySpec& spec, const json& value,
@@ -177,11 +182,12 @@ void resolve_object(const std::string& source, const json& in, json& out, const 
 
 std::vector<double> vec(const json& v) { return v.get<std::vector<double>>(); }
 
-// The 2D casting shapes: names, dimension, and the checks of section "bad geometry" of issue 3.
+}  // namespace
+
 // In 3D a casting is its cross-section in the x-z plane (z up) extruded along y, over a domain
 // periodic in y: a slice of a long beam, the cut-out a cylinder along the beam. This is that
 // cross-section as a 2D scene's shapes.
-json cross_section(const json& s) {
+json detail::cross_section(const json& s) {
   auto xz = [](const json& v) { return json::array({v[0], v[2]}); };
   json p = s;
   p["domain"]["min"] = xz(s["domain"]["min"]);
@@ -195,6 +201,11 @@ json cross_section(const json& s) {
   return p;
 }
 
+namespace {
+
+using detail::cross_section;
+
+// The 2D casting shapes: names, dimension, and the checks of section "bad geometry" of issue 3.
 // Fibres must be resolvable: thinner than a particle, longer than the kernel support (so the two
 // ends of a fibre are never neighbours of each other, paper section 3), shorter than any mould.
 void check_fibres(const std::string& source, const json& s, int d, double r0, double support) {
@@ -550,178 +561,5 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 }
 
 Scene load_run_scene(const std::string& path) { return parse(read_scene_text(path), path, {}, false); }
-
-template <int D>
-SceneSetup<D> make_setup(const Scene& scene) {
-  const json& s = scene.resolved;
-  auto v = [](const json& j) {
-    Vec<D> x;
-    for (int k = 0; k < D; ++k) x[k] = j[k].get<double>();
-    return x;
-  };
-  SceneSetup<D> setup;
-  auto& c = setup.settings;
-  c.domain.lower = v(s["domain"]["min"]);
-  c.domain.upper = v(s["domain"]["max"]);
-  for (int k = 0; k < D; ++k) c.domain.periodic[k] = s["domain"]["periodic"][k].get<bool>();
-  c.gravity = v(s["gravity"]);
-  c.r0 = s["resolution"]["r0"];
-  c.kernel = kernel_type_from_name(s["kernel"]["type"]);
-  c.h_over_r0 = s["kernel"]["h_over_r0"];
-  c.gradient_correction = s["kernel"]["gradient_correction"];
-
-  const auto& m = s["material"];
-  c.density = m["density"];
-  c.rheology.eta = m["eta"];
-  c.rheology.tau0 = m["tau0"];
-  c.rheology.m = m["m"];
-  c.rheology.n = m["n"];
-  c.rheology.mu_max = m["mu_max"];
-  const std::string model = m["model"];
-  if (model == "auto")
-    c.rheology.model = c.rheology.n != 1.0 ? RheologyModel::herschel_bulkley
-                       : c.rheology.tau0 > 0.0 ? RheologyModel::bingham : RheologyModel::newtonian;
-  else
-    c.rheology.model = rheology_model_from_name(model);
-
-  c.viscosity_scheme = viscosity_scheme_from_name(s["viscosity"]["scheme"]);
-  c.viscosity_solver = {s["viscosity"]["solver"], s["viscosity"]["tolerance"], s["viscosity"]["max_iterations"]};
-  c.picard_iterations = s["viscosity"]["picard_iterations"];
-  c.picard_tolerance = s["viscosity"]["picard_tolerance"];
-  c.pair_mean = pair_mean_from_name(s["viscosity"]["pair_mean"]);
-  c.stress_form_weight = s["viscosity"]["stress_form_weight"];
-
-  const auto& p = s["pressure"];
-  c.pressure_solver = {p["solver"], p["tolerance"], p["max_iterations"]};
-  c.pressure_scheme = pressure_scheme_from_name(p["scheme"]);
-  c.pressure_gradient = pressure_gradient_from_name(p["gradient"]);
-  c.volume_relaxation = p["volume_relaxation"];
-  c.calm_speed = p["calm_speed"];
-  c.clamp_tension = p["clamp_tension"];
-  c.laplacian_correction = p["laplacian_correction"];
-  c.laplacian_sweeps = p["laplacian_sweeps"];
-  c.laplacian_tolerance = p["laplacian_tolerance"];
-  c.free_surface_threshold = p["free_surface_threshold"];
-  c.hold_enclosed_voids = p["hold_enclosed_voids"];
-
-  c.shifting = s["shifting"]["enabled"];
-  c.wall_clearance = s["boundary"]["clearance"];
-  c.shifting_coefficient = s["shifting"]["coefficient"];
-  c.shifting_max = s["shifting"]["max_fraction"];
-  c.shifting_velocity_correction = s["shifting"]["velocity_correction"];
-
-  c.max_speed = s["guards"]["max_speed"];
-  c.step_retries = s["guards"]["retries"];
-  c.energy_jump = s["guards"]["energy_jump"];
-  c.outflow_spills = s["domain"]["outflow"] == "spill";
-  if (c.max_speed == 0.0) {
-    double fastest = 0.0;
-    for (const auto& f : s["fluid"]) fastest = std::max(fastest, v(f["velocity"]).norm());
-    for (const auto& w : s["walls"]) fastest = std::max(fastest, v(w["velocity"]).norm());
-    const double diagonal = (v(s["domain"]["max"]) - v(s["domain"]["min"])).norm();
-    c.max_speed = 10.0 * (std::sqrt(2.0 * c.gravity.norm() * diagonal) + fastest);
-    if (c.max_speed == 0.0) c.max_speed = std::numeric_limits<double>::infinity();
-  }
-  const auto& fibres = s["fibres"];
-  c.fibre_constraint = fibre_constraint_from_name(fibres["constraint"]);
-  c.fibre_tolerance = fibres["tolerance"];
-  c.penalty_iterations = fibres["penalty_iterations"];
-  c.fibre_wall_contact = fibres["wall_contact"];
-  setup.seeding.fibres = {fibres["count"].get<int>(), fibres["volume_fraction"].get<double>(), fibres["length"].get<double>(),
-                          fibres["diameter"].get<double>(), fibres["density"].get<double>(),
-                          fibres["seed"].get<std::uint64_t>()};
-  if (setup.seeding.fibres.wanted())
-    c.fibre_excess_mass = geometry::fibre_end_excess_mass<D>(setup.seeding.fibres, c.density);
-  c.end_time = s["time"]["end"];
-  c.rest_speed = s["time"]["rest_speed"];
-  c.rest_duration = s["time"]["rest_duration"];
-  c.alpha1 = s["time"]["alpha1"];
-  c.alpha2 = s["time"]["alpha2"];
-  c.force_coefficient = s["time"]["force_coefficient"];
-  c.pressure_coefficient = s["time"]["pressure_coefficient"];
-  c.fixed_dt = s["time"]["dt"];
-  c.max_dt = s["time"]["dt_max"];
-  c.output_interval = s["output"]["interval"];
-
-  auto& g = setup.seeding;
-  g.r0 = c.r0;
-  g.density = c.density;
-  g.layers = geometry::layers_for_support(2.0 * c.h(), c.r0);
-  for (const auto& w : s["walls"]) {
-    c.walls.push_back({w["name"], wall_condition_from_name(w["condition"]), v(w["velocity"])});
-    c.walls.back().slip_length = w["slip_length"];
-    c.walls.back().friction_stress = w["friction_stress"];
-    geometry::BoxWall<D> box;
-    box.name = w["name"];
-    box.lower = v(w["min"]);
-    box.upper = v(w["max"]);
-    box.closed.fill(true);
-    for (const auto& face : w["open"])
-      for (int f = 0; f < 2 * D; ++f)
-        if (face.get<std::string>() == geometry::face_name(f)) box.closed[f] = false;
-    g.walls.push_back(box);
-  }
-  for (const auto& f : s["fluid"]) g.fluid.push_back({v(f["min"]), v(f["max"]), v(f["velocity"])});
-  g.lattice_origin = v(s["domain"]["min"]);
-  g.domain_upper = v(s["domain"]["max"]);
-  if constexpr (D == 3) g.extrusion_length = s["domain"]["max"][1].get<double>() - s["domain"]["min"][1].get<double>();
-  {
-    const json shapes = D == 3 ? cross_section(s) : s;
-    auto p2 = [](const json& x) { return Vec<2>(x[0].get<double>(), x[1].get<double>()); };
-    auto& casting = g.casting;
-    std::vector<WallCondition> conditions;
-    std::vector<double> slip_lengths, friction_stresses;
-    auto add_condition = [&](const json& shape) {
-      conditions.push_back(wall_condition_from_name(shape["condition"]));
-      slip_lengths.push_back(shape["slip_length"]);
-      friction_stresses.push_back(shape["friction_stress"]);
-    };
-    for (const auto& m : shapes["moulds"]) {
-      casting.moulds.push_back({m["name"], p2(m["min"]), p2(m["size"])});
-      add_condition(m);
-    }
-    for (const auto& h : shapes["hoppers"]) {
-      const Vec<2> c = p2(h["outlet_centre"]);
-      casting.hoppers.push_back({h["name"], c[0], c[1], h["outlet_width"], h["top_width"], h["height"], h["fill_height"],
-                                 h["gate_open_time"]});
-      add_condition(h);
-    }
-    for (const auto& cut : shapes["cutouts"]) {
-      casting.cutouts.push_back({cut["name"], p2(cut["centre"]), cut["radius"]});
-      add_condition(cut);
-    }
-    for (std::size_t i = 0; i < shapes["polygons"].size(); ++i) {
-      const json& p = shapes["polygons"][i];
-      geometry::PolygonWall2D polygon{p["name"], {}};
-      for (const auto& x : p["vertices"]) polygon.vertices.push_back(p2(x));
-      try {
-        geometry::Solid2D().add(polygon.vertices);
-      } catch (const std::invalid_argument& error) {
-        fail(scene.source, "polygons." + std::to_string(i) + ".vertices", error.what());
-      }
-      casting.polygons.push_back(polygon);
-      add_condition(p);
-    }
-    const auto walls = geometry::casting_walls(casting);
-    for (std::size_t w = 0; w < walls.size(); ++w) {
-      WallSettings<D> wall{walls[w].name, w < conditions.size() ? conditions[w] : WallCondition::no_slip, Vec<D>::Zero()};
-      wall.removed_at = walls[w].removed_at;
-      if (w < slip_lengths.size()) wall.slip_length = slip_lengths[w];
-      if (w < friction_stresses.size()) wall.friction_stress = friction_stresses[w];
-      c.walls.push_back(wall);
-    }
-  }
-  for (const auto& m : s["meshes"]) {
-    g.meshes.push_back({m["name"], m["file"], m["scale"], Vec<3>(m["translate"][0], m["translate"][1], m["translate"][2])});
-    WallSettings<D> wall{m["name"], wall_condition_from_name(m["condition"]), Vec<D>::Zero()};
-    wall.slip_length = m["slip_length"];
-    wall.friction_stress = m["friction_stress"];
-    c.walls.push_back(wall);
-  }
-  return setup;
-}
-
-template SceneSetup<2> make_setup<2>(const Scene&);
-template SceneSetup<3> make_setup<3>(const Scene&);
 
 }  // namespace fibresph::io

@@ -1,0 +1,16 @@
+#pragma once
+// What the scene's reader (scene.cpp) and its typed setup (scene_setup.cpp) share; not for others.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fibresph::io::detail {
+
+// Throws SceneError: "scene 'FILE': key 'KEY': MESSAGE".
+[[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& message);
+
+// In 3D a casting is its cross-section in the x-z plane (z up) extruded along y: this is that
+// cross-section as a 2D scene's shapes.
+nlohmann::json cross_section(const nlohmann::json& scene);
+
+}  // namespace fibresph::io::detail

@@ -1,0 +1,254 @@
+// A resolved scene's JSON into the typed settings of the simulation and the seeding input, one
+// section of the scene at a time. The scene has been checked (scene.cpp): every key is there, of
+// its type and in its range.
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "geometry/casting_2d.hpp"
+#include "geometry/fibre_seeding.hpp"
+#include "geometry/solid_2d.hpp"
+#include "io/scene.hpp"
+#include "io/scene_internal.hpp"
+#include "sim/kernel.hpp"
+
+namespace fibresph::io {
+
+using nlohmann::json;
+
+namespace {
+
+template <int D>
+Vec<D> vec(const json& j) {
+  Vec<D> x;
+  for (int k = 0; k < D; ++k) x[k] = j[k].get<double>();
+  return x;
+}
+
+Vec<2> vec2(const json& j) { return Vec<2>(j[0].get<double>(), j[1].get<double>()); }
+
+template <int D>
+void read_domain_and_kernel(const json& s, SimulationSettings<D>& c) {
+  c.domain.lower = vec<D>(s["domain"]["min"]);
+  c.domain.upper = vec<D>(s["domain"]["max"]);
+  for (int k = 0; k < D; ++k) c.domain.periodic[k] = s["domain"]["periodic"][k].get<bool>();
+  c.outflow_spills = s["domain"]["outflow"] == "spill";
+  c.gravity = vec<D>(s["gravity"]);
+  c.r0 = s["resolution"]["r0"];
+  c.kernel = kernel_type_from_name(s["kernel"]["type"]);
+  c.h_over_r0 = s["kernel"]["h_over_r0"];
+  c.gradient_correction = s["kernel"]["gradient_correction"];
+}
+
+// material.model "auto": Herschel-Bulkley where n != 1, Bingham where tau0 > 0, else Newtonian.
+template <int D>
+void read_material_and_viscosity(const json& s, SimulationSettings<D>& c) {
+  const auto& m = s["material"];
+  c.density = m["density"];
+  c.rheology.eta = m["eta"];
+  c.rheology.tau0 = m["tau0"];
+  c.rheology.m = m["m"];
+  c.rheology.n = m["n"];
+  c.rheology.mu_max = m["mu_max"];
+  const std::string model = m["model"];
+  if (model == "auto")
+    c.rheology.model = c.rheology.n != 1.0 ? RheologyModel::herschel_bulkley
+                       : c.rheology.tau0 > 0.0 ? RheologyModel::bingham : RheologyModel::newtonian;
+  else
+    c.rheology.model = rheology_model_from_name(model);
+
+  const auto& v = s["viscosity"];
+  c.viscosity_scheme = viscosity_scheme_from_name(v["scheme"]);
+  c.viscosity_solver = {v["solver"], v["tolerance"], v["max_iterations"]};
+  c.picard_iterations = v["picard_iterations"];
+  c.picard_tolerance = v["picard_tolerance"];
+  c.pair_mean = pair_mean_from_name(v["pair_mean"]);
+  c.stress_form_weight = v["stress_form_weight"];
+}
+
+template <int D>
+void read_pressure_and_shifting(const json& s, SimulationSettings<D>& c) {
+  const auto& p = s["pressure"];
+  c.pressure_solver = {p["solver"], p["tolerance"], p["max_iterations"]};
+  c.pressure_scheme = pressure_scheme_from_name(p["scheme"]);
+  c.pressure_gradient = pressure_gradient_from_name(p["gradient"]);
+  c.volume_relaxation = p["volume_relaxation"];
+  c.calm_speed = p["calm_speed"];
+  c.clamp_tension = p["clamp_tension"];
+  c.laplacian_correction = p["laplacian_correction"];
+  c.laplacian_sweeps = p["laplacian_sweeps"];
+  c.laplacian_tolerance = p["laplacian_tolerance"];
+  c.free_surface_threshold = p["free_surface_threshold"];
+  c.hold_enclosed_voids = p["hold_enclosed_voids"];
+
+  c.shifting = s["shifting"]["enabled"];
+  c.shifting_coefficient = s["shifting"]["coefficient"];
+  c.shifting_max = s["shifting"]["max_fraction"];
+  c.shifting_velocity_correction = s["shifting"]["velocity_correction"];
+  c.wall_clearance = s["boundary"]["clearance"];
+}
+
+// guards.max_speed 0: ten times the free-fall speed over the domain's diagonal plus the fastest
+// speed given to the fluid or a wall.
+template <int D>
+void read_guards(const json& s, SimulationSettings<D>& c) {
+  c.max_speed = s["guards"]["max_speed"];
+  c.step_retries = s["guards"]["retries"];
+  c.energy_jump = s["guards"]["energy_jump"];
+  if (c.max_speed != 0.0) return;
+  double fastest = 0.0;
+  for (const auto& f : s["fluid"]) fastest = std::max(fastest, vec<D>(f["velocity"]).norm());
+  for (const auto& w : s["walls"]) fastest = std::max(fastest, vec<D>(w["velocity"]).norm());
+  const double diagonal = (vec<D>(s["domain"]["max"]) - vec<D>(s["domain"]["min"])).norm();
+  c.max_speed = 10.0 * (std::sqrt(2.0 * c.gravity.norm() * diagonal) + fastest);
+  if (c.max_speed == 0.0) c.max_speed = std::numeric_limits<double>::infinity();
+}
+
+template <int D>
+void read_fibres(const json& s, SceneSetup<D>& setup) {
+  auto& c = setup.settings;
+  const auto& f = s["fibres"];
+  c.fibre_constraint = fibre_constraint_from_name(f["constraint"]);
+  c.fibre_tolerance = f["tolerance"];
+  c.penalty_iterations = f["penalty_iterations"];
+  c.fibre_wall_contact = f["wall_contact"];
+  setup.seeding.fibres = {f["count"].get<int>(),     f["volume_fraction"].get<double>(), f["length"].get<double>(),
+                          f["diameter"].get<double>(), f["density"].get<double>(),       f["seed"].get<std::uint64_t>()};
+  if (setup.seeding.fibres.wanted()) c.fibre_excess_mass = geometry::fibre_end_excess_mass<D>(setup.seeding.fibres, c.density);
+}
+
+template <int D>
+void read_time_and_output(const json& s, SimulationSettings<D>& c) {
+  const auto& t = s["time"];
+  c.end_time = t["end"];
+  c.rest_speed = t["rest_speed"];
+  c.rest_duration = t["rest_duration"];
+  c.alpha1 = t["alpha1"];
+  c.alpha2 = t["alpha2"];
+  c.force_coefficient = t["force_coefficient"];
+  c.pressure_coefficient = t["pressure_coefficient"];
+  c.fixed_dt = t["dt"];
+  c.max_dt = t["dt_max"];
+  c.output_interval = s["output"]["interval"];
+}
+
+template <int D>
+void read_seeding_lattice(const json& s, SceneSetup<D>& setup) {
+  auto& g = setup.seeding;
+  g.r0 = setup.settings.r0;
+  g.density = setup.settings.density;
+  g.layers = geometry::layers_for_support(2.0 * setup.settings.h(), g.r0);
+  for (const auto& f : s["fluid"]) g.fluid.push_back({vec<D>(f["min"]), vec<D>(f["max"]), vec<D>(f["velocity"])});
+  g.lattice_origin = vec<D>(s["domain"]["min"]);
+  g.domain_upper = vec<D>(s["domain"]["max"]);
+  if constexpr (D == 3) g.extrusion_length = s["domain"]["max"][1].get<double>() - s["domain"]["min"][1].get<double>();
+}
+
+// The condition a wall of the scene states, under its name.
+template <int D>
+WallSettings<D> wall_settings(const json& w, const std::string& name, const Vec<D>& velocity) {
+  WallSettings<D> wall{name, wall_condition_from_name(w["condition"]), velocity};
+  wall.slip_length = w["slip_length"];
+  wall.friction_stress = w["friction_stress"];
+  return wall;
+}
+
+template <int D>
+void add_box_walls(const json& s, SceneSetup<D>& setup) {
+  for (const auto& w : s["walls"]) {
+    setup.settings.walls.push_back(wall_settings<D>(w, w["name"], vec<D>(w["velocity"])));
+    geometry::BoxWall<D> box;
+    box.name = w["name"];
+    box.lower = vec<D>(w["min"]);
+    box.upper = vec<D>(w["max"]);
+    box.closed.fill(true);
+    for (const auto& face : w["open"])
+      for (int f = 0; f < 2 * D; ++f)
+        if (face.get<std::string>() == geometry::face_name(f)) box.closed[f] = false;
+    setup.seeding.walls.push_back(box);
+  }
+}
+
+// The casting's shapes (in 3D its cross-section, extruded along y). Each wall that
+// geometry::casting_walls makes is matched to its shape by the scene key it names (moulds.0,
+// hoppers.1, ...); a hopper's gate is a no-slip wall of its own.
+template <int D>
+void add_casting_walls(const Scene& scene, SceneSetup<D>& setup) {
+  const json& s = scene.resolved;
+  const json shapes = D == 3 ? detail::cross_section(s) : s;
+  auto& casting = setup.seeding.casting;
+  std::map<std::string, const json*> shape_of_key;
+  const auto shape_key = [&](const char* list, std::size_t i) {
+    const std::string key = std::string(list) + "." + std::to_string(i);
+    shape_of_key[key] = &s[list][i];
+  };
+  for (std::size_t i = 0; i < shapes["moulds"].size(); ++i) {
+    const json& m = shapes["moulds"][i];
+    casting.moulds.push_back({m["name"], vec2(m["min"]), vec2(m["size"])});
+    shape_key("moulds", i);
+  }
+  for (std::size_t i = 0; i < shapes["hoppers"].size(); ++i) {
+    const json& h = shapes["hoppers"][i];
+    const Vec<2> centre = vec2(h["outlet_centre"]);
+    casting.hoppers.push_back({h["name"], centre[0], centre[1], h["outlet_width"], h["top_width"], h["height"],
+                               h["fill_height"], h["gate_open_time"]});
+    shape_key("hoppers", i);
+  }
+  for (std::size_t i = 0; i < shapes["cutouts"].size(); ++i) {
+    const json& cut = shapes["cutouts"][i];
+    casting.cutouts.push_back({cut["name"], vec2(cut["centre"]), cut["radius"]});
+    shape_key("cutouts", i);
+  }
+  for (std::size_t i = 0; i < shapes["polygons"].size(); ++i) {
+    const json& p = shapes["polygons"][i];
+    geometry::PolygonWall2D polygon{p["name"], {}};
+    for (const auto& x : p["vertices"]) polygon.vertices.push_back(vec2(x));
+    try {
+      geometry::Solid2D().add(polygon.vertices);
+    } catch (const std::invalid_argument& error) {
+      detail::fail(scene.source, "polygons." + std::to_string(i) + ".vertices", error.what());
+    }
+    casting.polygons.push_back(polygon);
+    shape_key("polygons", i);
+  }
+  for (const auto& made : geometry::casting_walls(casting)) {
+    const auto shape = shape_of_key.find(made.key);
+    WallSettings<D> wall{made.name, WallCondition::no_slip, Vec<D>::Zero()};
+    if (shape != shape_of_key.end()) wall = wall_settings<D>(*shape->second, made.name, Vec<D>::Zero());
+    wall.removed_at = made.removed_at;
+    setup.settings.walls.push_back(wall);
+  }
+}
+
+template <int D>
+void add_mesh_walls(const json& s, SceneSetup<D>& setup) {
+  for (const auto& m : s["meshes"]) {
+    setup.seeding.meshes.push_back({m["name"], m["file"], m["scale"], Vec<3>(m["translate"][0], m["translate"][1], m["translate"][2])});
+    setup.settings.walls.push_back(wall_settings<D>(m, m["name"], Vec<D>::Zero()));
+  }
+}
+
+}  // namespace
+
+// The walls' order is the seeding's wall_index order: box walls, the casting's, then the meshes.
+template <int D>
+SceneSetup<D> make_setup(const Scene& scene) {
+  const json& s = scene.resolved;
+  SceneSetup<D> setup;
+  read_domain_and_kernel(s, setup.settings);
+  read_material_and_viscosity(s, setup.settings);
+  read_pressure_and_shifting(s, setup.settings);
+  read_guards(s, setup.settings);
+  read_fibres(s, setup);
+  read_time_and_output(s, setup.settings);
+  read_seeding_lattice(s, setup);
+  add_box_walls(s, setup);
+  add_casting_walls(scene, setup);
+  add_mesh_walls(s, setup);
+  return setup;
+}
+
+template SceneSetup<2> make_setup<2>(const Scene&);
+template SceneSetup<3> make_setup<3>(const Scene&);
+
+}  // namespace fibresph::io
