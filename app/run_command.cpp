@@ -10,6 +10,7 @@
 
 #include "app/progress.hpp"
 #include "io/atomic_file.hpp"
+#include "io/case.hpp"
 #include "io/checkpoint.hpp"
 #include "io/metrics.hpp"
 #include "io/scene.hpp"
@@ -193,28 +194,35 @@ void check_room(const fs::path& dir, int particles) {
   }
 }
 
-// A new run (resume == false: seeds the scene, prepares the folder, writes scene.json) or a
-// resumed one (the newest valid checkpoint in dir).
+// Where a run starts: a new run's seeded case, or a resumed run's newest valid checkpoint.
 template <int D>
-int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& options, bool resume) {
-  // Everything that can refuse the input happens before the output folder is touched.
+struct RunStart {
   io::SceneSetup<D> setup;
   ParticleSet<D> particles;
   SimulationState state;
+};
+
+// Everything that can refuse the input happens here, before the output folder is touched (a new
+// run: seeds the scene, then prepares the folder). Returns 0, or exit status 2 with the reason
+// on stderr.
+template <int D>
+int prepare_start(const io::Scene& scene, const fs::path& dir, const RunOptions& options, bool resume, RunStart<D>& start) {
   try {
-    setup = io::make_setup<D>(scene);
     if (resume) {
+      start.setup = io::make_setup<D>(scene);
       std::vector<std::string> refused;
       auto checkpoint = io::CheckpointStore(dir).newest_valid<D>(&refused);
       for (const auto& why : refused) std::fprintf(stderr, "fibresph: warning: %s; using an older one\n", why.c_str());
       if (checkpoint.scene_name != scene.name)
         throw io::SceneError("checkpoint of scene '" + checkpoint.scene_name + "' in a run folder of scene '" + scene.name + "'");
-      particles = std::move(checkpoint.particles);
-      state = checkpoint.state;
+      start.particles = std::move(checkpoint.particles);
+      start.state = checkpoint.state;
     } else {
-      particles = geometry::seed_particles(setup.seeding);
+      auto seeded = io::make_case<D>(scene);
+      start.setup = std::move(seeded.setup);
+      start.particles = std::move(seeded.particles);
       prepare_folder(dir, options.overwrite);
-      check_room(dir, particles.size());
+      check_room(dir, start.particles.size());
     }
   } catch (const io::CheckpointError& error) {
     std::fprintf(stderr, "fibresph: error: %s\n", error.what());
@@ -229,72 +237,68 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
     std::fprintf(stderr, "fibresph: error: %s\n", error.what());
     return 2;
   }
-  if (options.threads > 0) omp_set_num_threads(options.threads);
-  if (!resume) io::write_text_atomically(dir / "scene.json", scene.resolved.dump(2) + "\n");
-  const int count = particles.size();
-  const int fluid = particles.fluid_count;
-  Simulation<D> simulation(setup.settings, std::move(particles));
-  if (resume) simulation.restore(state);
-  Progress progress(setup.settings.end_time, count, options.quiet);
-  if (resume)
-    progress.message("fibresph: resuming " + dir.string() + " from its checkpoint at t = " + std::to_string(state.time) +
-                     " s (step " + std::to_string(state.step) + ")");
-  progress.message("fibresph: " + scene.name + " (" + std::to_string(D) + "D): " + std::to_string(fluid) +
-                   " fluid" +
-                   (simulation.particles().fibres.empty()
-                        ? std::string()
-                        : " (" + std::to_string(simulation.particles().fibres.size()) + " fibres, " +
-                              to_string(setup.settings.fibre_constraint) + " constraint)") +
-                   " and " + std::to_string(count - fluid) + " boundary particles, " +
-                   std::to_string(omp_get_max_threads()) + " thread(s)");
-  std::vector<std::string> extra_names;
-  typename RunFolderWriter<D>::ExtraColumns extra;
-  {
-    const auto& domain = setup.settings.domain;
-    auto casting = std::make_shared<postproc::CastingMetrics>(
-        setup.seeding.casting, setup.seeding.r0, setup.seeding.layers, Vec<2>(domain.lower[0], domain.lower[D - 1]),
-        Vec<2>(domain.upper[0], domain.upper[D - 1]), D == 3 ? domain.upper[1] - domain.lower[1] : 1.0);
-    // Walls of the user's own shape (3D meshes) add their leak checks to the casting's, or have
-    // the same three columns of their own.
-    std::shared_ptr<postproc::MeshWallMetrics> meshes;
+  return 0;
+}
+
+// "fibresph: NAME (2D): N fluid (F fibres, C constraint) and B boundary particles, T thread(s)".
+template <int D>
+std::string start_line(const io::Scene& scene, const SimulationSettings<D>& settings, const ParticleSet<D>& particles) {
+  const int count = particles.size(), fluid = particles.fluid_count;
+  const std::string fibres = particles.fibres.empty() ? std::string()
+                                                      : " (" + std::to_string(particles.fibres.size()) + " fibres, " +
+                                                            to_string(settings.fibre_constraint) + " constraint)";
+  return "fibresph: " + scene.name + " (" + std::to_string(D) + "D): " + std::to_string(fluid) + " fluid" + fibres +
+         " and " + std::to_string(count - fluid) + " boundary particles, " + std::to_string(omp_get_max_threads()) +
+         " thread(s)";
+}
+
+// The metrics.csv columns a scene adds after the simulation's own: a casting's fill and leak
+// checks, a 3D mesh wall's leak checks (merged into the casting's where both are there), and the
+// fibres' constraint error, extra solves and wall contacts.
+template <int D>
+struct ExtraMetrics {
+  std::vector<std::string> names;
+  typename RunFolderWriter<D>::ExtraColumns values;
+};
+
+template <int D>
+ExtraMetrics<D> extra_metrics(const io::SceneSetup<D>& setup, bool fibres) {
+  const auto& domain = setup.settings.domain;
+  auto casting = std::make_shared<postproc::CastingMetrics>(
+      setup.seeding.casting, setup.seeding.r0, setup.seeding.layers, Vec<2>(domain.lower[0], domain.lower[D - 1]),
+      Vec<2>(domain.upper[0], domain.upper[D - 1]), D == 3 ? domain.upper[1] - domain.lower[1] : 1.0);
+  std::shared_ptr<postproc::MeshWallMetrics> meshes;
+  if constexpr (D == 3)
+    if (!setup.seeding.meshes.empty())
+      meshes = std::make_shared<postproc::MeshWallMetrics>(setup.seeding.meshes, setup.seeding.r0, domain.lower, domain.upper);
+  ExtraMetrics<D> extra;
+  if (casting->active()) extra.names = postproc::CastingMetrics::columns();
+  else if (meshes) extra.names = {"wall_penetration", "leaked_particles", "fibres_crossing_walls"};
+  if (fibres) extra.names.insert(extra.names.end(), {"fibre_length_error", "fibre_extra_solves", "fibre_wall_contacts"});
+  if (!casting->active() && !meshes && !fibres) return extra;
+  extra.values = [casting, meshes, fibres](const ParticleSet<D>& particles, const StepRecord& r) {
+    std::vector<double> values;
+    postproc::WallLeakSample leaks;
     if constexpr (D == 3)
-      if (!setup.seeding.meshes.empty())
-        meshes = std::make_shared<postproc::MeshWallMetrics>(setup.seeding.meshes, setup.seeding.r0, domain.lower, domain.upper);
-    const bool fibres = !simulation.particles().fibres.empty();
-    if (casting->active()) extra_names = postproc::CastingMetrics::columns();
-    else if (meshes) extra_names = {"wall_penetration", "leaked_particles", "fibres_crossing_walls"};
-    if (fibres) {
-      extra_names.push_back("fibre_length_error");
-      extra_names.push_back("fibre_extra_solves");
-      extra_names.push_back("fibre_wall_contacts");
+      if (meshes) leaks = meshes->sample(particles);
+    if (casting->active()) {
+      const auto s = casting->sample(particles);
+      values = {s.mould_fill_fraction, s.mould_fill_level, s.hopper_mass, s.front_y,
+                std::max(s.wall_penetration, leaks.wall_penetration), static_cast<double>(s.leaked + leaks.leaked),
+                static_cast<double>(s.fibres_crossing_walls + leaks.fibres_crossing_walls)};
+    } else if (meshes) {
+      values = {leaks.wall_penetration, static_cast<double>(leaks.leaked), static_cast<double>(leaks.fibres_crossing_walls)};
     }
-    if (casting->active() || meshes || fibres)
-      extra = [casting, meshes, fibres](const ParticleSet<D>& particles, const StepRecord& r) {
-        std::vector<double> values;
-        postproc::WallLeakSample leaks;
-        if constexpr (D == 3)
-          if (meshes) leaks = meshes->sample(particles);
-        if (casting->active()) {
-          const auto s = casting->sample(particles);
-          values = {s.mould_fill_fraction, s.mould_fill_level, s.hopper_mass, s.front_y,
-                    std::max(s.wall_penetration, leaks.wall_penetration), static_cast<double>(s.leaked + leaks.leaked),
-                    static_cast<double>(s.fibres_crossing_walls + leaks.fibres_crossing_walls)};
-        } else if (meshes) {
-          values = {leaks.wall_penetration, static_cast<double>(leaks.leaked), static_cast<double>(leaks.fibres_crossing_walls)};
-        }
-        if (fibres) {
-          values.push_back(r.fibre_length_error);
-          values.push_back(r.fibre_solves);
-          values.push_back(r.fibre_wall_contacts);
-        }
-        return values;
-      };
-  }
-  const auto description = postproc::describe_run(scene, dir);
-  // A resumed run's metrics.csv goes on after the checkpoint's row.
-  if (resume) io::truncate_metrics(dir / "metrics.csv", state.time);
-  RunFolderWriter<D> writer(dir, setup.settings.domain, description, progress, options.checkpoint_every,
-                            resume ? state.time : -1.0, extra_names, extra);
+    if (fibres) values.insert(values.end(), {r.fibre_length_error, double(r.fibre_solves), double(r.fibre_wall_contacts)});
+    return values;
+  };
+  return extra;
+}
+
+// Runs to the end, a stop signal or a failure. Returns the exit status: 0 at the end (the caller
+// reports), 3 for an instability (with instability.json), 4 for a failed write, 130 when stopped.
+template <int D>
+int run_to_end(Simulation<D>& simulation, RunFolderWriter<D>& writer, Progress& progress, const fs::path& dir) {
   install_stop_handlers();
   RunEnd end = RunEnd::end_time;
   try {
@@ -325,18 +329,49 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
                  writer.last_checkpoint().c_str(), dir.c_str());
     return 130;
   }
+  return 0;
+}
+
+// What the user is told at the end of a run that reached it.
+template <int D>
+void report_end(const Simulation<D>& simulation, const SimulationSettings<D>& settings, const RunFolderWriter<D>& writer,
+                const fs::path& dir) {
+  const auto& r = simulation.last_record();
+  if (simulation.came_to_rest_at() >= 0.0)
+    std::printf("fibresph: the mix came to rest at t = %g s (rms speed below time.rest_speed = %g m/s for %g s)\n",
+                simulation.came_to_rest_at(), settings.rest_speed, settings.rest_duration);
+  if (r.spilled_fraction > 0.0)
+    std::printf("fibresph: %.3g %% of the mix spilled out of the domain (domain.outflow = spill)\n", 100.0 * r.spilled_fraction);
+  std::printf("fibresph: done: %ld steps to t = %g s in %.1f s; ParaView files: %s (metrics: %s)\n", r.step, r.time,
+              r.wall_seconds, writer.series().pvd_path().c_str(), (dir / "metrics.csv").c_str());
+}
+
+// A new run (resume == false) or a resumed one (from the newest valid checkpoint in dir).
+template <int D>
+int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& options, bool resume) {
+  RunStart<D> start;
+  if (const int refused = prepare_start(scene, dir, options, resume, start)) return refused;
+  const auto& settings = start.setup.settings;
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  if (!resume) io::write_text_atomically(dir / "scene.json", scene.resolved.dump(2) + "\n");
+  Progress progress(settings.end_time, start.particles.size(), options.quiet);
+  if (resume)
+    progress.message("fibresph: resuming " + dir.string() + " from its checkpoint at t = " + std::to_string(start.state.time) +
+                     " s (step " + std::to_string(start.state.step) + ")");
+  progress.message(start_line(scene, settings, start.particles));
+  const auto extra = extra_metrics(start.setup, !start.particles.fibres.empty());
+  Simulation<D> simulation(settings, std::move(start.particles));
+  if (resume) simulation.restore(start.state);
+  const auto description = postproc::describe_run(scene, dir);
+  // A resumed run's metrics.csv goes on after the checkpoint's row.
+  if (resume) io::truncate_metrics(dir / "metrics.csv", start.state.time);
+  RunFolderWriter<D> writer(dir, settings.domain, description, progress, options.checkpoint_every,
+                            resume ? start.state.time : -1.0, extra.names, extra.values);
+  if (const int status = run_to_end(simulation, writer, progress, dir)) return status;
   // The run folder's statistics (fill.csv, fibre_history.csv, wall_distance.csv, sections.csv),
   // read back from the files just written, as `fibresph postprocess` would.
   postproc::postprocess_run(description, false);
-  const auto& r = simulation.last_record();
-  if (!options.quiet && simulation.came_to_rest_at() >= 0.0)
-    std::printf("fibresph: the mix came to rest at t = %g s (rms speed below time.rest_speed = %g m/s for %g s)\n",
-                simulation.came_to_rest_at(), setup.settings.rest_speed, setup.settings.rest_duration);
-  if (!options.quiet && r.spilled_fraction > 0.0)
-    std::printf("fibresph: %.3g %% of the mix spilled out of the domain (domain.outflow = spill)\n", 100.0 * r.spilled_fraction);
-  if (!options.quiet)
-    std::printf("fibresph: done: %ld steps to t = %g s in %.1f s; ParaView files: %s (metrics: %s)\n", r.step, r.time,
-                r.wall_seconds, writer.series().pvd_path().c_str(), (dir / "metrics.csv").c_str());
+  if (!options.quiet) report_end(simulation, settings, writer, dir);
   return 0;
 }
 
@@ -361,7 +396,7 @@ int resume_command(const ResumeOptions& options) {
   try {
     if (!fs::is_regular_file(dir / "scene.json"))
       throw io::SceneError("'" + dir.string() + "' is not a run folder (it has no scene.json)");
-    scene = io::load_run_scene((dir / "scene.json").string());
+    scene = io::load_scene((dir / "scene.json").string());
   } catch (const io::SceneError& error) {
     std::fprintf(stderr, "fibresph: error: %s\n", error.what());
     return 2;

@@ -16,6 +16,7 @@
 #include <type_traits>
 
 #include "casting_history.hpp"
+#include "io/case.hpp"
 #include "saved_reference.hpp"
 #include "postproc/casting_metrics.hpp"
 #include "postproc/poiseuille_reference.hpp"
@@ -387,8 +388,9 @@ struct CastObserver : SimulationObserver<2> {
 
 // The casting as `fibresph run` runs it, until the mix comes to rest (or time.end); timed by `meter`.
 CastingHistory cast(const io::Scene& scene, Meter& meter, Measurement& m) {
-  auto setup = io::make_setup<2>(scene);
-  Simulation<2> sim(setup.settings, geometry::seed_particles(setup.seeding));
+  auto seeded = io::make_case<2>(scene);
+  const auto& setup = seeded.setup;
+  Simulation<2> sim(setup.settings, std::move(seeded.particles));
   const postproc::CastingMetrics metrics(setup.seeding.casting, setup.seeding.r0, setup.seeding.layers,
                                          setup.settings.domain.lower, setup.settings.domain.upper);
   CastingHistory history;
@@ -441,7 +443,7 @@ std::vector<Measurement> casting(const Options& options) {
   const bool after_sweep = from_folder && options.wait_for_reference;
   if (after_sweep)
     check_reference_scene(source->second,
-                          io::load_run_scene((std::filesystem::path(source->second) / "scene.json").string()).resolved,
+                          io::load_scene((std::filesystem::path(source->second) / "scene.json").string()).resolved,
                           ref_scene.resolved);
   auto obtain_reference = [&] {
     SavedReference saved;
@@ -468,7 +470,7 @@ std::vector<Measurement> casting(const Options& options) {
             std::fflush(stdout);
           });
         ref = read_casting_run(source->second, ref_scene, ref_row);
-        resolved = io::load_run_scene((std::filesystem::path(source->second) / "scene.json").string()).resolved;
+        resolved = io::load_scene((std::filesystem::path(source->second) / "scene.json").string()).resolved;
       } else {
         Meter ref_meter(threads);
         ref = cast(ref_scene, ref_meter, ref_row);
@@ -508,8 +510,9 @@ std::vector<Measurement> casting(const Options& options) {
       // dt <= alpha2 r0^2 rho / (eta + m tau0), about 1e-10 s: the first steps, extrapolated to the
       // reference's filling time.
       const io::Scene scene = io::load_scene(casting_scene(options), overrides);
-      auto setup = io::make_setup<2>(scene);
-      Simulation<2> sim(setup.settings, geometry::seed_particles(setup.seeding));
+      auto seeded = io::make_case<2>(scene);
+      const auto& setup = seeded.setup;
+      Simulation<2> sim(setup.settings, std::move(seeded.particles));
       Meter meter(t);
       for (long s = explicit_steps(options, 2000); s > 0; --s) meter.step(sim, 1.0);
       meter.finish(m, sim.particles().fluid_count, sim.time());
@@ -710,8 +713,9 @@ std::vector<Measurement> hard_cases(const Options& options) {
   if (options.smallest) variants.resize(2);
   return sweep("hard_cases", options, variants, std::vector<int>{0}, [&](const Variant& variant, int, int threads) {
     const io::Scene scene = io::load_scene(testing::example_path("paper/square_gap50_uhpscc1.json"), variant.overrides);
-    auto setup = io::make_setup<2>(scene);
-    Simulation<2> sim(setup.settings, geometry::seed_particles(setup.seeding));
+    auto seeded = io::make_case<2>(scene);
+    const auto& setup = seeded.setup;
+    Simulation<2> sim(setup.settings, std::move(seeded.particles));
     const postproc::CastingMetrics metrics(setup.seeding.casting, setup.seeding.r0, setup.seeding.layers,
                                            setup.settings.domain.lower, setup.settings.domain.upper);
     Measurement m;

@@ -43,7 +43,7 @@ CastingHistory read_casting_run(const fs::path& dir, const io::Scene& expected, 
   const fs::path scene_file = dir / "scene.json";
   if (!fs::is_regular_file(scene_file))
     throw std::runtime_error("reference run '" + dir.string() + "' is not a run folder (it has no scene.json)");
-  const io::Scene scene = io::load_run_scene(scene_file.string());
+  const io::Scene scene = io::load_scene(scene_file.string());
   if (scene.name != expected.name)
     throw std::runtime_error("reference run '" + scene_file.string() + "': scene '" + scene.name + "', not '" +
                              expected.name + "'");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "geometry/casting_2d.hpp"
@@ -82,10 +83,35 @@ std::vector<Vec<D>> lattice_points(const Vec<D>& lower, const Vec<D>& upper, dou
   return points;
 }
 
+namespace {
+
+// The mix on the r0 lattice of each fluid block, with its velocity.
 template <int D>
-ParticleSet<D> seed_particles(const SeedingInput<D>& input) {
+struct FluidSeeds {
+  std::vector<Vec<D>> position, velocity;
+  void keep_where(const std::function<bool(const Vec<D>&)>& kept) {
+    std::size_t n = 0;
+    for (std::size_t a = 0; a < position.size(); ++a) {
+      if (!kept(position[a])) continue;
+      position[n] = position[a];
+      velocity[n++] = velocity[a];
+    }
+    position.resize(n);
+    velocity.resize(n);
+  }
+};
+
+template <int D>
+struct BoundarySeed {
+  Vec<D> x, normal;
+  double depth;
+  int wall;
+};
+
+template <int D>
+FluidSeeds<D> seed_fluid_blocks(const SeedingInput<D>& input) {
   const double r0 = input.r0;
-  std::vector<Vec<D>> fluid, fluid_velocity;
+  FluidSeeds<D> fluid;
   for (std::size_t i = 0; i < input.fluid.size(); ++i) {
     const auto& block = input.fluid[i];
     const auto points = lattice_points<D>(block.lower, block.upper, r0);
@@ -97,23 +123,23 @@ ParticleSet<D> seed_particles(const SeedingInput<D>& input) {
         if (in_wall_layers(wall, x, input.layers * r0))
           throw std::invalid_argument("key 'fluid." + std::to_string(i) + "': the block overlaps the wall layers of '" +
                                       wall.name + "'");
-      fluid.push_back(x);
-      fluid_velocity.push_back(block.velocity);
+      fluid.position.push_back(x);
+      fluid.velocity.push_back(block.velocity);
     }
   }
+  return fluid;
+}
 
-  struct BoundarySeed {
-    Vec<D> x, normal;
-    double depth;
-    int wall;
-  };
-  std::vector<BoundarySeed> boundary;
+// The layers around each box wall, on the lattice of the wall's own axis samples; open faces
+// have none.
+template <int D>
+void seed_box_walls(const SeedingInput<D>& input, std::vector<BoundarySeed<D>>& boundary) {
   for (std::size_t w = 0; w < input.walls.size(); ++w) {
     const auto& wall = input.walls[w];
     std::array<std::vector<AxisSample>, D> samples;
     long total = 1;
     for (int k = 0; k < D; ++k) {
-      samples[k] = axis_samples(wall, k, r0, input.layers);
+      samples[k] = axis_samples(wall, k, input.r0, input.layers);
       total *= static_cast<long>(samples[k].size());
     }
     for (long i = 0; i < total; ++i) {
@@ -135,88 +161,90 @@ ParticleSet<D> seed_particles(const SeedingInput<D>& input) {
       boundary.push_back({x, towards_fluid / depth, depth, static_cast<int>(w)});
     }
   }
+}
 
-  if (!input.casting.empty()) {
-    // 2D: the casting itself. 3D: its x-z cross-section, one copy per lattice row along y.
-    const Vec<2> origin(input.lattice_origin[0], input.lattice_origin[D - 1]);
-    const auto casting = build_casting(input.casting, r0, input.layers, origin);
-    auto section = [](const Vec<D>& x) { return Vec<2>(x[0], x[D - 1]); };
-    for (std::size_t i = 0; i < fluid.size(); ++i) {
-      const auto& x = fluid[i];
-      if (casting.solid.contains(section(x)) || distance_to_boundary(casting.surface, section(x)) < 0.5 * r0 * (1.0 - 1e-9))
-        throw std::invalid_argument("key 'fluid': a fluid block reaches into a wall of the casting geometry (mould, hopper, cut-out or polygon)");
+// The casting (2D; in 3D its x-z cross-section, one copy per lattice row along y): the mix in its
+// hoppers and the layers of its walls, wall by wall and then row by row, so that a gate's
+// particles stay last.
+template <int D>
+void seed_casting(const SeedingInput<D>& input, FluidSeeds<D>& fluid, std::vector<BoundarySeed<D>>& boundary) {
+  const double r0 = input.r0;
+  const Vec<2> origin(input.lattice_origin[0], input.lattice_origin[D - 1]);
+  const auto casting = build_casting(input.casting, r0, input.layers, origin);
+  auto section = [](const Vec<D>& x) { return Vec<2>(x[0], x[D - 1]); };
+  for (const auto& x : fluid.position)
+    if (casting.solid.contains(section(x)) || distance_to_boundary(casting.surface, section(x)) < 0.5 * r0 * (1.0 - 1e-9))
+      throw std::invalid_argument("key 'fluid': a fluid block reaches into a wall of the casting geometry (mould, hopper, cut-out or polygon)");
+  const int rows = D == 2 ? 1 : static_cast<int>(std::lround(input.extrusion_length / r0));
+  auto place = [&](const Vec<2>& p, int row) {
+    Vec<D> x;
+    x[0] = p[0];
+    x[D - 1] = p[1];
+    if constexpr (D == 3) x[1] = input.lattice_origin[1] + (row + 0.5) * r0;
+    return x;
+  };
+  for (int row = 0; row < rows; ++row)
+    for (const auto& p : casting.fluid) {
+      fluid.position.push_back(place(p, row));
+      fluid.velocity.push_back(Vec<D>::Zero());
     }
-    const int rows = D == 2 ? 1 : static_cast<int>(std::lround(input.extrusion_length / r0));
-    auto place = [&](const Vec<2>& p, int row) {
-      Vec<D> x;
-      x[0] = p[0];
-      x[D - 1] = p[1];
-      if constexpr (D == 3) x[1] = input.lattice_origin[1] + (row + 0.5) * r0;
-      return x;
-    };
+  const int first = static_cast<int>(input.walls.size());
+  for (std::size_t k = 0; k < casting.boundary.size();) {
+    std::size_t end = k;
+    while (end < casting.boundary.size() && casting.boundary_wall[end] == casting.boundary_wall[k]) ++end;
     for (int row = 0; row < rows; ++row)
-      for (const auto& p : casting.fluid) {
-        fluid.push_back(place(p, row));
-        fluid_velocity.push_back(Vec<D>::Zero());
+      for (std::size_t q = k; q < end; ++q) {
+        const auto& seed = casting.boundary[q];
+        Vec<D> normal = Vec<D>::Zero();
+        normal[0] = seed.normal[0];
+        normal[D - 1] = seed.normal[1];
+        boundary.push_back({place(seed.position, row), normal, seed.depth, first + casting.boundary_wall[q]});
       }
-    const int first = static_cast<int>(input.walls.size());
-    // Wall by wall, then row by row, so that a gate's particles stay last.
-    for (std::size_t k = 0; k < casting.boundary.size();) {
-      std::size_t end = k;
-      while (end < casting.boundary.size() && casting.boundary_wall[end] == casting.boundary_wall[k]) ++end;
-      for (int row = 0; row < rows; ++row)
-        for (std::size_t q = k; q < end; ++q) {
-          const auto& seed = casting.boundary[q];
-          Vec<D> normal = Vec<D>::Zero();
-          normal[0] = seed.normal[0];
-          normal[D - 1] = seed.normal[1];
-          boundary.push_back({place(seed.position, row), normal, seed.depth, first + casting.boundary_wall[q]});
-        }
-      k = end;
-    }
+    k = end;
   }
+}
 
-  if (!input.meshes.empty()) {
-    if constexpr (D == 2) {
-      throw std::invalid_argument("key 'meshes': meshes are 3D walls; a 2D wall of your own shape is a polygon");
-    } else {
-      const int first = static_cast<int>(input.walls.size() + casting_walls(input.casting).size());
-      std::vector<Solid3D> solids;
-      Solid3D all;
-      for (const auto& m : input.meshes) {
-        solids.push_back(Solid3D::read(m.file, m.scale, m.translate));
-        try {
-          all.unite(solids.back());
-        } catch (const std::invalid_argument& error) {
-          throw std::invalid_argument("key 'meshes' (mesh '" + m.name + "'): " + error.what());
-        }
-      }
-      std::size_t kept = 0;
-      for (std::size_t a = 0; a < fluid.size(); ++a) {
-        if (all.contains(fluid[a]) || all.distance(fluid[a]) < 0.5 * r0 * (1.0 - 1e-9)) continue;
-        fluid[kept] = fluid[a];
-        fluid_velocity[kept++] = fluid_velocity[a];
-      }
-      fluid.resize(kept);
-      fluid_velocity.resize(kept);
-      // A particle belongs to the first mesh whose solid holds it (where two meshes overlap, the
-      // union has no surface between them).
-      for (const auto& seed : seed_wall_layers_3d(all, r0, input.layers, input.lattice_origin, input.lattice_origin, input.domain_upper)) {
-        int owner = 0;
-        while (owner + 1 < static_cast<int>(solids.size()) && !solids[owner].contains(seed.position)) ++owner;
-        boundary.push_back({seed.position, seed.normal, seed.depth, first + owner});
+// 3D walls of the user's own shape: their union clears the mix from inside and next to them, and
+// gets its layers; a particle belongs to the first mesh whose solid holds it (where two meshes
+// overlap, the union has no surface between them).
+template <int D>
+void seed_meshes(const SeedingInput<D>& input, FluidSeeds<D>& fluid, std::vector<BoundarySeed<D>>& boundary) {
+  if constexpr (D == 2) {
+    throw std::invalid_argument("key 'meshes': meshes are 3D walls; a 2D wall of your own shape is a polygon");
+  } else {
+    const double r0 = input.r0;
+    const int first = static_cast<int>(input.walls.size() + casting_walls(input.casting).size());
+    std::vector<Solid3D> solids;
+    Solid3D all;
+    for (const auto& m : input.meshes) {
+      solids.push_back(Solid3D::read(m.file, m.scale, m.translate));
+      try {
+        all.unite(solids.back());
+      } catch (const std::invalid_argument& error) {
+        throw std::invalid_argument("key 'meshes' (mesh '" + m.name + "'): " + error.what());
       }
     }
+    fluid.keep_where([&](const Vec<3>& x) { return !all.contains(x) && all.distance(x) >= 0.5 * r0 * (1.0 - 1e-9); });
+    for (const auto& seed : seed_wall_layers_3d(all, r0, input.layers, input.lattice_origin, input.lattice_origin, input.domain_upper)) {
+      int owner = 0;
+      while (owner + 1 < static_cast<int>(solids.size()) && !solids[owner].contains(seed.position)) ++owner;
+      boundary.push_back({seed.position, seed.normal, seed.depth, first + owner});
+    }
   }
+}
 
+// Mix first, then the wall particles (wall in the first layer, dummy below it), at rest, all of
+// mass rho r0^D.
+template <int D>
+ParticleSet<D> particle_set(const SeedingInput<D>& input, const FluidSeeds<D>& fluid, const std::vector<BoundarySeed<D>>& boundary) {
   ParticleSet<D> particles;
-  const int nf = static_cast<int>(fluid.size());
+  const int nf = static_cast<int>(fluid.position.size());
   const int nb = static_cast<int>(boundary.size());
   const int n = nf + nb;
   particles.fluid_count = nf;
   particles.position.resize(D, n);
   particles.velocity = VecArray<D>::Zero(D, n);
-  particles.mass = Eigen::VectorXd::Constant(n, input.density * std::pow(r0, D));
+  particles.mass = Eigen::VectorXd::Constant(n, input.density * std::pow(input.r0, D));
   particles.density = Eigen::VectorXd::Constant(n, input.density);
   particles.pressure = Eigen::VectorXd::Zero(n);
   particles.kind.resize(n);
@@ -224,19 +252,34 @@ ParticleSet<D> seed_particles(const SeedingInput<D>& input) {
   particles.wall_depth.resize(nb);
   particles.wall_index.resize(nb);
   for (int a = 0; a < nf; ++a) {
-    particles.position.col(a) = fluid[a];
-    particles.velocity.col(a) = fluid_velocity[a];
+    particles.position.col(a) = fluid.position[a];
+    particles.velocity.col(a) = fluid.velocity[a];
     particles.kind[a] = ParticleKind::fluid;
   }
   for (int k = 0; k < nb; ++k) {
     particles.position.col(nf + k) = boundary[k].x;
-    particles.kind[nf + k] = boundary[k].depth < r0 ? ParticleKind::wall : ParticleKind::dummy;
+    particles.kind[nf + k] = boundary[k].depth < input.r0 ? ParticleKind::wall : ParticleKind::dummy;
     particles.wall_normal.col(k) = boundary[k].normal;
     particles.wall_depth[k] = boundary[k].depth;
     particles.wall_index[k] = boundary[k].wall;
   }
   particles.finalise();
-  seed_fibres(particles, input.fibres, r0, input.density);
+  return particles;
+}
+
+}  // namespace
+
+// Walls are numbered (wall_index) box walls first, then the casting's walls in the order of
+// casting_walls(), then the meshes: the order of io::make_setup's wall settings.
+template <int D>
+ParticleSet<D> seed_particles(const SeedingInput<D>& input) {
+  auto fluid = seed_fluid_blocks(input);
+  std::vector<BoundarySeed<D>> boundary;
+  seed_box_walls(input, boundary);
+  if (!input.casting.empty()) seed_casting(input, fluid, boundary);
+  if (!input.meshes.empty()) seed_meshes(input, fluid, boundary);
+  auto particles = particle_set(input, fluid, boundary);
+  seed_fibres(particles, input.fibres, input.r0, input.density);
   return particles;
 }
 

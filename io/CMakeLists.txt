@@ -1,3 +1,3 @@
 # Scene files and VTK/CSV output. Knows the particle data it writes, not the solver's internals.
-add_library(fibresph_io STATIC scene_schema.cpp scene.cpp scene_setup.cpp atomic_file.cpp particle_frame.cpp fibre_frame.cpp vtk_writers.cpp run_folder.cpp metrics.cpp checkpoint.cpp)
+add_library(fibresph_io STATIC scene_schema.cpp scene.cpp scene_setup.cpp case.cpp atomic_file.cpp particle_frame.cpp fibre_frame.cpp vtk_writers.cpp run_folder.cpp metrics.cpp checkpoint.cpp)
 target_link_libraries(fibresph_io PUBLIC fibresph_geometry nlohmann_json::nlohmann_json PRIVATE ${VTK_LIBRARIES} ZLIB::ZLIB)

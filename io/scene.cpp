@@ -346,7 +346,8 @@ void check_shapes(const std::string& source, const json& s, double r0, double su
 }
 
 // Fills defaults that depend on other keys, then checks what single keys cannot.
-void finish(const std::string& source, json& s, int d) {
+// Defaults that depend on the dimension or on other keys.
+void fill_derived_defaults(json& s, int d) {
   if (!s.contains("gravity")) {
     json g = json::array();
     for (int k = 0; k < d; ++k) g.push_back(k == d - 1 ? -9.81 : 0.0);
@@ -361,43 +362,49 @@ void finish(const std::string& source, json& s, int d) {
   for (auto& f : s["fluid"])
     if (!f.contains("velocity")) f["velocity"] = std::vector<double>(d, 0.0);
   if (s["output"]["interval"].get<double>() == 0.0) s["output"]["interval"] = s["time"]["end"].get<double>() / 50.0;
+  for (std::size_t i = 0; i < s["postprocess"]["sections"].size(); ++i) {
+    json& section = s["postprocess"]["sections"][i];
+    if (section["name"].get<std::string>().empty()) section["name"] = "section" + std::to_string(i);
+  }
+}
 
+// The particle count r0 gives, and each axis of the domain (periodic ones a whole number of r0
+// and at least two kernel supports long).
+void check_domain(const std::string& source, const json& s, int d, double r0, double support) {
   const auto lo = vec(s["domain"]["min"]), hi = vec(s["domain"]["max"]);
   const auto periodic = s["domain"]["periodic"].get<std::vector<bool>>();
-  const double r0 = s["resolution"]["r0"].get<double>();
-  const double support = 2.0 * s["kernel"]["h_over_r0"].get<double>() * r0;
-  {
-    double cells = 1.0;
-    for (int k = 0; k < d; ++k) cells *= std::max(hi[k] - lo[k], 0.0) / r0;
-    const double most = s["resolution"]["max_particles"].get<double>();
-    if (cells > most)
-      fail(source, "resolution.r0", "value " + show(s["resolution"]["r0"]) + " m gives up to " + show(cells) +
-                                        " particles over the domain, above resolution.max_particles = " + show(most));
-  }
+  double cells = 1.0;
+  for (int k = 0; k < d; ++k) cells *= std::max(hi[k] - lo[k], 0.0) / r0;
+  const double most = s["resolution"]["max_particles"].get<double>();
+  if (cells > most)
+    fail(source, "resolution.r0", "value " + show(s["resolution"]["r0"]) + " m gives up to " + show(cells) +
+                                      " particles over the domain, above resolution.max_particles = " + show(most));
   for (int k = 0; k < d; ++k) {
     if (!(hi[k] > lo[k])) fail(source, "domain.max", "value " + show(s["domain"]["max"]) + " must exceed domain.min " +
                                                         show(s["domain"]["min"]) + " on every axis");
-    if (periodic[k]) {
-      const double cells = (hi[k] - lo[k]) / r0;
-      if (std::abs(cells - std::round(cells)) > 1e-6)
-        fail(source, "domain.periodic", "periodic axis " + std::to_string(k) + " has length " + show(hi[k] - lo[k]) +
-                                            " m, not a whole number of r0 = " + show(r0) + " m");
-      if (hi[k] - lo[k] < 2.0 * support)
-        fail(source, "domain.periodic", "periodic axis " + std::to_string(k) + " is shorter than two kernel supports (" +
-                                            show(2.0 * support) + " m)");
-    }
+    if (!periodic[k]) continue;
+    const double along = (hi[k] - lo[k]) / r0;
+    if (std::abs(along - std::round(along)) > 1e-6)
+      fail(source, "domain.periodic", "periodic axis " + std::to_string(k) + " has length " + show(hi[k] - lo[k]) +
+                                          " m, not a whole number of r0 = " + show(r0) + " m");
+    if (hi[k] - lo[k] < 2.0 * support)
+      fail(source, "domain.periodic", "periodic axis " + std::to_string(k) + " is shorter than two kernel supports (" +
+                                          show(2.0 * support) + " m)");
   }
+}
+
+void check_sections(const std::string& source, const json& s) {
   for (std::size_t i = 0; i < s["postprocess"]["sections"].size(); ++i) {
-    json& section = s["postprocess"]["sections"][i];
-    const std::string key = "postprocess.sections." + std::to_string(i);
-    if (section["name"].get<std::string>().empty()) section["name"] = "section" + std::to_string(i);
+    const json& section = s["postprocess"]["sections"][i];
     double norm = 0.0;
     for (double x : vec(section["normal"])) norm += x * x;
-    if (!(norm > 0.0)) fail(source, key + ".normal", "value " + show(section["normal"]) + " must not be the zero vector");
+    if (!(norm > 0.0))
+      fail(source, "postprocess.sections." + std::to_string(i) + ".normal",
+           "value " + show(section["normal"]) + " must not be the zero vector");
   }
-  check_casting(source, s, d, r0, support, lo, hi);
-  check_meshes(source, s, d, lo, hi);
-  check_fibres(source, s, d, r0, support);
+}
+
+void check_slip_lengths(const std::string& source, const json& s) {
   for (const char* list : {"walls", "moulds", "hoppers", "cutouts", "polygons", "meshes"})
     for (std::size_t i = 0; i < s[list].size(); ++i) {
       const json& w = s[list][i];
@@ -405,23 +412,34 @@ void finish(const std::string& source, json& s, int d) {
         fail(source, std::string(list) + "." + std::to_string(i) + ".slip_length",
              "value " + show(w["slip_length"]) + " must be > 0 for a navier_slip wall (0 is no-slip)");
     }
+}
+
+// Each fluid block holds at least a particle along every axis, inside the domain.
+void check_fluid_blocks(const std::string& source, const json& s, int d, double r0) {
   if (s["fluid"].empty() && s["hoppers"].empty())
     fail(source, "fluid", "needs at least one fluid block (or a hopper that holds the mix)");
+  const auto lo = vec(s["domain"]["min"]), hi = vec(s["domain"]["max"]);
   for (std::size_t i = 0; i < s["fluid"].size(); ++i) {
     const std::string key = "fluid." + std::to_string(i);
-    const auto bl = vec(s["fluid"][i]["min"]), bh = vec(s["fluid"][i]["max"]);
+    const json& f = s["fluid"][i];
+    const auto bl = vec(f["min"]), bh = vec(f["max"]);
     for (int k = 0; k < d; ++k) {
       if (!(bh[k] > bl[k]))
-        fail(source, key + ".max", "value " + show(s["fluid"][i]["max"]) + " must exceed " + key + ".min " +
-                                       show(s["fluid"][i]["min"]) + " on every axis (the block is empty)");
+        fail(source, key + ".max", "value " + show(f["max"]) + " must exceed " + key + ".min " + show(f["min"]) +
+                                       " on every axis (the block is empty)");
       if (bh[k] - bl[k] < r0 * (1.0 - 1e-9))
         fail(source, key, "block is thinner than one particle spacing r0 = " + show(r0) + " m along axis " +
                               std::to_string(k) + " (it would hold no particle)");
       if (bl[k] < lo[k] - 1e-12 || bh[k] > hi[k] + 1e-12)
-        fail(source, key, "block " + show(s["fluid"][i]["min"]) + " - " + show(s["fluid"][i]["max"]) +
-                              " lies outside the domain " + show(s["domain"]["min"]) + " - " + show(s["domain"]["max"]));
+        fail(source, key, "block " + show(f["min"]) + " - " + show(f["max"]) + " lies outside the domain " +
+                              show(s["domain"]["min"]) + " - " + show(s["domain"]["max"]));
     }
   }
+}
+
+// A box wall is not empty, and its faces across a periodic axis are open.
+void check_box_walls(const std::string& source, const json& s, int d) {
+  const auto periodic = s["domain"]["periodic"].get<std::vector<bool>>();
   for (std::size_t i = 0; i < s["walls"].size(); ++i) {
     const json& w = s["walls"][i];
     const std::string key = "walls." + std::to_string(i);
@@ -429,30 +447,49 @@ void finish(const std::string& source, json& s, int d) {
     const auto open = w["open"].get<std::vector<std::string>>();
     for (int k = 0; k < d; ++k) {
       if (!(wh[k] > wl[k])) fail(source, key + ".max", "value " + show(w["max"]) + " must exceed " + key + ".min " + show(w["min"]));
-      if (periodic[k]) {
-        const std::string a = geometry::face_name(2 * k), b = geometry::face_name(2 * k + 1);
-        const bool both_open = std::find(open.begin(), open.end(), a) != open.end() &&
-                               std::find(open.begin(), open.end(), b) != open.end();
-        if (!both_open)
-          fail(source, key + ".open", "axis " + std::to_string(k) + " is periodic, so faces " + a + " and " + b +
-                                          " of wall '" + w["name"].get<std::string>() + "' must be open");
-      }
+      if (!periodic[k]) continue;
+      const std::string a = geometry::face_name(2 * k), b = geometry::face_name(2 * k + 1);
+      const bool both_open = std::find(open.begin(), open.end(), a) != open.end() && std::find(open.begin(), open.end(), b) != open.end();
+      if (!both_open)
+        fail(source, key + ".open", "axis " + std::to_string(k) + " is periodic, so faces " + a + " and " + b + " of wall '" +
+                                        w["name"].get<std::string>() + "' must be open");
     }
   }
+}
+
+// The model agrees with tau0, and an explicit viscous step (time_step's viscous limit, with the
+// largest viscosity of the law itself: Rheology::max_viscosity) reaches time.end in a sane number
+// of steps.
+void check_material(const std::string& source, const json& s) {
   const auto& m = s["material"];
-  const std::string model = m["model"];
-  if (model == "newtonian" && m["tau0"].get<double>() > 0.0)
+  if (m["model"] == "newtonian" && m["tau0"].get<double>() > 0.0)
     fail(source, "material.model", "value \"newtonian\" contradicts material.tau0 = " + show(m["tau0"]) + " Pa");
-  if (s["viscosity"]["scheme"] == "explicit") {
-    const double mu = (model == "newtonian" ? 0.0 : m["m"].get<double>() * m["tau0"].get<double>()) + m["eta"].get<double>();
-    const double mu_eff = m["mu_max"].get<double>() > 0.0 ? std::min(mu, m["mu_max"].get<double>()) : mu;
-    const double dt = s["time"]["alpha2"].get<double>() * r0 * r0 * m["density"].get<double>() / mu_eff;
-    const double steps = s["time"]["end"].get<double>() / dt;
-    if (steps > 1e9)
-      fail(source, "viscosity.scheme",
-           "value \"explicit\" needs dt <= alpha2 r0^2 rho / (eta + m tau0) = " + show(dt) + " s, about " + show(steps) +
-               " steps to time.end; use \"implicit\" or a smaller material.m");
-  }
+  if (s["viscosity"]["scheme"] != "explicit") return;
+  const double r0 = s["resolution"]["r0"], mu = detail::rheology(m).max_viscosity();
+  const double dt = s["time"]["alpha2"].get<double>() * r0 * r0 * m["density"].get<double>() / mu;
+  const double steps = s["time"]["end"].get<double>() / dt;
+  if (steps > 1e9)
+    fail(source, "viscosity.scheme",
+         "value \"explicit\" needs dt <= alpha2 r0^2 rho / mu_max = " + show(dt) + " s (mu_max = " + show(mu) +
+             " Pa s, the law's largest viscosity), about " + show(steps) + " steps to time.end; use \"implicit\" or a smaller material.m");
+}
+
+// What the schema cannot check key by key: derived defaults, then the checks that involve several
+// keys, in the order a user would fix them.
+void finish(const std::string& source, json& s, int d) {
+  fill_derived_defaults(s, d);
+  const double r0 = s["resolution"]["r0"].get<double>();
+  const double support = 2.0 * s["kernel"]["h_over_r0"].get<double>() * r0;
+  check_domain(source, s, d, r0, support);
+  check_sections(source, s);
+  const auto lo = vec(s["domain"]["min"]), hi = vec(s["domain"]["max"]);
+  check_casting(source, s, d, r0, support, lo, hi);
+  check_meshes(source, s, d, lo, hi);
+  check_fibres(source, s, d, r0, support);
+  check_slip_lengths(source, s);
+  check_fluid_blocks(source, s, d, r0);
+  check_box_walls(source, s, d);
+  check_material(source, s);
 }
 
 int dimension_of(const std::string& source, const json& raw) {
@@ -502,15 +539,7 @@ void apply_override(json& scene, const std::string& assignment, const std::strin
 }
 
 namespace {
-Scene parse(const std::string& text, const std::string& source, const std::vector<std::string>& overrides, bool seed);
-}  // namespace
-
-Scene parse_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
-  return parse(text, source, overrides, true);
-}
-
-namespace {
-Scene parse(const std::string& text, const std::string& source, const std::vector<std::string>& overrides, bool seed) {
+Scene parse(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
   json raw = json::parse(text, nullptr, false);
   if (raw.is_discarded()) {
     // Parse again with exceptions to get the position of the error.
@@ -533,16 +562,6 @@ Scene parse(const std::string& text, const std::string& source, const std::vecto
     resolved["name"] = scene.name;
   }
   scene.resolved = resolved;
-  // Typed conversion and seeding checks now, so that every error surfaces before any output.
-  if (!seed) return scene;
-  try {
-    if (scene.dimension == 2)
-      geometry::seed_particles(make_setup<2>(scene).seeding);
-    else
-      geometry::seed_particles(make_setup<3>(scene).seeding);
-  } catch (const std::invalid_argument& e) {
-    throw SceneError("scene '" + source + "': " + e.what());
-  }
   return scene;
 }
 
@@ -556,10 +575,12 @@ std::string read_scene_text(const std::string& path) {
 }
 }  // namespace
 
-Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  return parse_scene(read_scene_text(path), path, overrides);
+Scene parse_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+  return parse(text, source, overrides);
 }
 
-Scene load_run_scene(const std::string& path) { return parse(read_scene_text(path), path, {}, false); }
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  return parse(read_scene_text(path), path, overrides);
+}
 
 }  // namespace fibresph::io

@@ -1,6 +1,7 @@
 #pragma once
 // Scene files: JSON -> validated, fully resolved scene. Bad input throws SceneError with the file,
-// the key path, the value and the reason; nothing is written before a scene is valid.
+// the key path, the value and the reason; nothing is written before a scene is valid. What only
+// seeding can refuse is refused by io::make_case (io/case.hpp), the one road to a simulation.
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -24,11 +25,9 @@ struct Scene {
   nlohmann::json resolved;  // every key, defaults and overrides applied
 };
 
-// Reads a file; overrides are "key.path=value" strings (the value is JSON, or a bare string).
+// Reads a file (a scene, or the resolved scene.json of a run folder); overrides are
+// "key.path=value" strings (the value is JSON, or a bare string).
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
-// The resolved scene.json of a run folder: checked like any scene but not seeded again
-// (post-processing needs its keys and shapes, not its particles).
-Scene load_run_scene(const std::string& path);
 // Same as load_scene from JSON text (tests).
 Scene parse_scene(const std::string& text, const std::string& source = "<string>",
                   const std::vector<std::string>& overrides = {});

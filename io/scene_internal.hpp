@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/rheology.hpp"
+
 namespace fibresph::io::detail {
 
 // Throws SceneError: "scene 'FILE': key 'KEY': MESSAGE".
@@ -12,5 +14,8 @@ namespace fibresph::io::detail {
 // In 3D a casting is its cross-section in the x-z plane (z up) extruded along y: this is that
 // cross-section as a 2D scene's shapes.
 nlohmann::json cross_section(const nlohmann::json& scene);
+
+// The law of a scene's "material" (its "auto" model resolved), as the simulation will use it.
+Rheology rheology(const nlohmann::json& material);
 
 }  // namespace fibresph::io::detail

@@ -40,22 +40,10 @@ void read_domain_and_kernel(const json& s, SimulationSettings<D>& c) {
   c.gradient_correction = s["kernel"]["gradient_correction"];
 }
 
-// material.model "auto": Herschel-Bulkley where n != 1, Bingham where tau0 > 0, else Newtonian.
 template <int D>
 void read_material_and_viscosity(const json& s, SimulationSettings<D>& c) {
-  const auto& m = s["material"];
-  c.density = m["density"];
-  c.rheology.eta = m["eta"];
-  c.rheology.tau0 = m["tau0"];
-  c.rheology.m = m["m"];
-  c.rheology.n = m["n"];
-  c.rheology.mu_max = m["mu_max"];
-  const std::string model = m["model"];
-  if (model == "auto")
-    c.rheology.model = c.rheology.n != 1.0 ? RheologyModel::herschel_bulkley
-                       : c.rheology.tau0 > 0.0 ? RheologyModel::bingham : RheologyModel::newtonian;
-  else
-    c.rheology.model = rheology_model_from_name(model);
+  c.density = s["material"]["density"];
+  c.rheology = detail::rheology(s["material"]);
 
   const auto& v = s["viscosity"];
   c.viscosity_scheme = viscosity_scheme_from_name(v["scheme"]);
@@ -229,6 +217,22 @@ void add_mesh_walls(const json& s, SceneSetup<D>& setup) {
 }
 
 }  // namespace
+
+// material.model "auto": Herschel-Bulkley where n != 1, Bingham where tau0 > 0, else Newtonian.
+Rheology detail::rheology(const json& m) {
+  Rheology law;
+  law.eta = m["eta"];
+  law.tau0 = m["tau0"];
+  law.m = m["m"];
+  law.n = m["n"];
+  law.mu_max = m["mu_max"];
+  const std::string model = m["model"];
+  if (model == "auto")
+    law.model = law.n != 1.0 ? RheologyModel::herschel_bulkley : law.tau0 > 0.0 ? RheologyModel::bingham : RheologyModel::newtonian;
+  else
+    law.model = rheology_model_from_name(model);
+  return law;
+}
 
 // The walls' order is the seeding's wall_index order: box walls, the casting's, then the meshes.
 template <int D>

@@ -57,7 +57,7 @@ RunDescription open_run(const fs::path& dir) {
   if (!fs::is_regular_file(scene))
     throw io::RunFolderError("'" + dir.string() + "' is not a run folder: it has no scene.json (written by fibresph run)");
   // Absolute, so that the paths built from it (images, plots) name the same files from any folder.
-  return describe_run(io::load_run_scene(scene.string()), fs::absolute(dir));
+  return describe_run(io::load_scene(scene.string()), fs::absolute(dir));
 }
 
 GridSpec RunDescription::orientation_grid() const {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "io/case.hpp"
 #include "io/scene.hpp"
 
 namespace fibresph::io {
@@ -42,7 +43,7 @@ class BadCastingGeometry : public ::testing::TestWithParam<BadGeometry> {};
 TEST_P(BadCastingGeometry, IsRefusedNamingTheKey) {
   try {
     const Scene s = load_scene(paper("cutout_gap100_uhpscc1.json"), GetParam().overrides);
-    make_setup<2>(s);
+    make_case<2>(s);
     FAIL() << "accepted";
   } catch (const SceneError& e) {
     const std::string message = e.what();
@@ -83,7 +84,7 @@ TEST(CastingScene, ThreeDimensionalCastingNeedsAPeriodicSpan) {
       {{"polygons=[{\"vertices\":[[0,0,0],[0.1,0,0],[0,0,0.1]]}]"}, "polygons.0"}};
   for (const auto& [overrides, key] : cases) {
     try {
-      make_setup<3>(load_scene(scene, overrides));
+      make_case<3>(load_scene(scene, overrides));
       ADD_FAILURE() << "accepted " << overrides[0];
     } catch (const SceneError& e) {
       EXPECT_NE(std::string(e.what()).find("key '" + key + "'"), std::string::npos) << e.what();

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "io/case.hpp"
 #include "io/scene.hpp"
 
 namespace fibresph::io {
@@ -46,7 +47,7 @@ TEST(MeshScene, BadMeshesAreRefusedNamingTheKey) {
       {{"meshes.0.condition=navier_slip"}, "key 'meshes.0.slip_length'"}};
   for (const auto& [overrides, expected] : cases) {
     try {
-      load_scene(scene_file, overrides);
+      check_case(load_scene(scene_file, overrides));
       ADD_FAILURE() << "accepted " << overrides[0];
     } catch (const SceneError& e) {
       EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
@@ -57,7 +58,7 @@ TEST(MeshScene, BadMeshesAreRefusedNamingTheKey) {
 
 TEST(MeshScene, MeshesAreThreeDimensional) {
   try {
-    load_scene(std::string(FIBRESPH_SOURCE_DIR) + "/examples/dam_break_2d.json", {"meshes=[{\"file\":\"a.stl\"}]"});
+    check_case(load_scene(std::string(FIBRESPH_SOURCE_DIR) + "/examples/dam_break_2d.json", {"meshes=[{\"file\":\"a.stl\"}]"}));
     FAIL() << "accepted";
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("key 'meshes.0'"), std::string::npos) << e.what();
@@ -104,7 +105,7 @@ TEST(MeshScene, DamagedMeshFilesAreRefusedNamingTheKey) {
     const fs::path path = dir / (name + ".off");
     std::ofstream(path, std::ios::binary) << text;
     try {
-      load_scene(scene_file, {"resolution.r0=0.02", "meshes.1.file=" + path.string()});
+      check_case(load_scene(scene_file, {"resolution.r0=0.02", "meshes.1.file=" + path.string()}));
     } catch (const SceneError& e) {
       ++refused;
       EXPECT_NE(std::string(e.what()).find("meshes.1"), std::string::npos) << name << ": " << e.what();

@@ -3,6 +3,7 @@
 
 #include <fstream>
 
+#include "io/case.hpp"
 #include "io/scene.hpp"
 #include "io/scene_schema.hpp"
 
@@ -66,7 +67,7 @@ class BadInput : public ::testing::TestWithParam<BadScene> {};
 TEST_P(BadInput, IsRefusedWithKeyAndReason) {
   const auto& c = GetParam();
   try {
-    parse_scene(c.raw.empty() ? minimal : c.raw, "bad.json", c.overrides);
+    check_case(parse_scene(c.raw.empty() ? minimal : c.raw, "bad.json", c.overrides));
     FAIL() << "accepted";
   } catch (const SceneError& e) {
     const std::string message = e.what();

@@ -2,7 +2,8 @@
 // driver: libFuzzer needs clang, which the Debian set-up does not install). Each example scene is
 // mutated deterministically (seeded): keys deleted, values replaced by values of other types and
 // sizes, unknown keys added, lists emptied or doubled, the text truncated or bytes flipped. Every
-// mutant must either load or be refused with a SceneError whose message names the file and the
+// mutant goes the whole road to a case (load, typed settings, seeding: io::check_case), and must
+// either get there or be refused with a SceneError whose message names the file and the
 // key (or the JSON error); anything else (another exception, a crash, a hang that the ctest
 // timeout catches) fails. Bounded by FIBRESPH_FUZZ_ITERATIONS (default 400) and
 // FIBRESPH_FUZZ_SECONDS (default 40).
@@ -15,6 +16,7 @@
 #include <random>
 #include <sstream>
 
+#include "io/case.hpp"
 #include "io/scene.hpp"
 
 namespace fibresph::io {
@@ -126,7 +128,7 @@ TEST(SceneFuzz, MutatedScenesLoadOrAreRefusedByName) {
     const std::string mutant = mutate(texts[pick], random);
     const std::string source = files[pick].string();
     try {
-      parse_scene(mutant, source);
+      check_case(parse_scene(mutant, source));
       ++loaded;
     } catch (const SceneError& error) {
       ++refused;

@@ -5,8 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/seeding.hpp"
-#include "io/scene.hpp"
+#include "io/case.hpp"
 #include "sim/simulation.hpp"
 
 namespace fibresph::testing {
@@ -38,9 +37,8 @@ inline std::vector<std::string> paper_scheme() {
 
 template <int D>
 std::unique_ptr<Simulation<D>> make_simulation(const std::string& example, const std::vector<std::string>& overrides = {}) {
-  const io::Scene scene = io::load_scene(example_path(example), overrides);
-  auto setup = io::make_setup<D>(scene);
-  return std::make_unique<Simulation<D>>(setup.settings, geometry::seed_particles(setup.seeding));
+  auto c = io::make_case<D>(io::load_scene(example_path(example), overrides));
+  return std::make_unique<Simulation<D>>(c.setup.settings, std::move(c.particles));
 }
 
 }  // namespace fibresph::testing

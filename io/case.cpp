@@ -1,0 +1,30 @@
+#include "io/case.hpp"
+
+#include <stdexcept>
+
+namespace fibresph::io {
+
+template <int D>
+Case<D> make_case(const Scene& scene) {
+  if (scene.dimension != D)
+    throw std::logic_error("make_case<" + std::to_string(D) + "> of a " + std::to_string(scene.dimension) + "D scene");
+  Case<D> c{make_setup<D>(scene), {}};
+  try {
+    c.particles = geometry::seed_particles(c.setup.seeding);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError("scene '" + scene.source + "': " + e.what());
+  }
+  return c;
+}
+
+void check_case(const Scene& scene) {
+  if (scene.dimension == 2)
+    make_case<2>(scene);
+  else
+    make_case<3>(scene);
+}
+
+template Case<2> make_case<2>(const Scene&);
+template Case<3> make_case<3>(const Scene&);
+
+}  // namespace fibresph::io
