@@ -47,12 +47,13 @@ class RunFolderWriter final : public SimulationObserver<D> {
   // Extra metrics.csv columns, computed from the particles after every step (a casting's fill).
   using ExtraColumns = std::function<std::vector<double>(const ParticleSet<D>&, const StepRecord&)>;
 
-  // `resume_time` >= 0: a resumed run, whose series and metrics go on after that time.
+  // `resume_time` >= 0: a resumed run, whose series and metrics go on after that time. `fibres`:
+  // metrics.csv has the fibre columns.
   RunFolderWriter(const fs::path& dir, const Domain<D>& domain, const postproc::RunDescription& run, Progress& progress,
-                  double checkpoint_every, double resume_time, std::vector<std::string> extra_names = {},
+                  double checkpoint_every, double resume_time, bool fibres, std::vector<std::string> extra_names = {},
                   ExtraColumns extra = {})
       : series_(dir, "particles"),
-        metrics_(dir / "metrics.csv", std::move(extra_names), resume_time >= 0.0),
+        metrics_(dir / "metrics.csv", fibres, std::move(extra_names), resume_time >= 0.0),
         extra_(std::move(extra)), progress_(progress), dir_(dir), domain_(domain), run_(run), checkpoints_(dir),
         checkpoint_every_(checkpoint_every) {
     if (resume_time < 0.0) return;
@@ -253,8 +254,7 @@ std::string start_line(const io::Scene& scene, const SimulationSettings<D>& sett
 }
 
 // The metrics.csv columns a scene adds after the simulation's own: a casting's fill and leak
-// checks, a 3D mesh wall's leak checks (merged into the casting's where both are there), and the
-// fibres' constraint error, extra solves and wall contacts.
+// checks, and a 3D mesh wall's leak checks (merged into the casting's where both are there).
 template <int D>
 struct ExtraMetrics {
   std::vector<std::string> names;
@@ -262,7 +262,7 @@ struct ExtraMetrics {
 };
 
 template <int D>
-ExtraMetrics<D> extra_metrics(const io::SceneSetup<D>& setup, bool fibres) {
+ExtraMetrics<D> extra_metrics(const io::SceneSetup<D>& setup) {
   const auto& domain = setup.settings.domain;
   auto casting = std::make_shared<postproc::CastingMetrics>(
       setup.seeding.casting, setup.seeding.r0, setup.seeding.layers, Vec<2>(domain.lower[0], domain.lower[D - 1]),
@@ -274,9 +274,8 @@ ExtraMetrics<D> extra_metrics(const io::SceneSetup<D>& setup, bool fibres) {
   ExtraMetrics<D> extra;
   if (casting->active()) extra.names = postproc::CastingMetrics::columns();
   else if (meshes) extra.names = {"wall_penetration", "leaked_particles", "fibres_crossing_walls"};
-  if (fibres) extra.names.insert(extra.names.end(), {"fibre_length_error", "fibre_extra_solves", "fibre_wall_contacts"});
-  if (!casting->active() && !meshes && !fibres) return extra;
-  extra.values = [casting, meshes, fibres](const ParticleSet<D>& particles, const StepRecord& r) {
+  if (!casting->active() && !meshes) return extra;
+  extra.values = [casting, meshes](const ParticleSet<D>& particles, const StepRecord&) {
     std::vector<double> values;
     postproc::WallLeakSample leaks;
     if constexpr (D == 3)
@@ -289,7 +288,6 @@ ExtraMetrics<D> extra_metrics(const io::SceneSetup<D>& setup, bool fibres) {
     } else if (meshes) {
       values = {leaks.wall_penetration, static_cast<double>(leaks.leaked), static_cast<double>(leaks.fibres_crossing_walls)};
     }
-    if (fibres) values.insert(values.end(), {r.fibre_length_error, double(r.fibre_solves), double(r.fibre_wall_contacts)});
     return values;
   };
   return extra;
@@ -359,14 +357,15 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
     progress.message("fibresph: resuming " + dir.string() + " from its checkpoint at t = " + std::to_string(start.state.time) +
                      " s (step " + std::to_string(start.state.step) + ")");
   progress.message(start_line(scene, settings, start.particles));
-  const auto extra = extra_metrics(start.setup, !start.particles.fibres.empty());
+  const auto extra = extra_metrics(start.setup);
+  const bool fibres = !start.particles.fibres.empty();
   Simulation<D> simulation(settings, std::move(start.particles));
   if (resume) simulation.restore(start.state);
   const auto description = postproc::describe_run(scene, dir);
   // A resumed run's metrics.csv goes on after the checkpoint's row.
   if (resume) io::truncate_metrics(dir / "metrics.csv", start.state.time);
   RunFolderWriter<D> writer(dir, settings.domain, description, progress, options.checkpoint_every,
-                            resume ? start.state.time : -1.0, extra.names, extra.values);
+                            resume ? start.state.time : -1.0, fibres, extra.names, extra.values);
   if (const int status = run_to_end(simulation, writer, progress, dir)) return status;
   // The run folder's statistics (fill.csv, fibre_history.csv, wall_distance.csv, sections.csv),
   // read back from the files just written, as `fibresph postprocess` would.

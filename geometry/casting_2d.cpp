@@ -67,14 +67,14 @@ double casting_wall_thickness(double r0, int layers) { return 2.0 * layers * r0;
 std::vector<CastingWall> casting_walls(const Casting2D& casting) {
   std::vector<CastingWall> walls;
   const auto infinity = std::numeric_limits<double>::infinity();
-  const auto key = [](const char* list, std::size_t i) { return std::string(list) + "." + std::to_string(i); };
-  for (std::size_t i = 0; i < casting.moulds.size(); ++i) walls.push_back({casting.moulds[i].name, infinity, key("moulds", i)});
-  for (std::size_t i = 0; i < casting.hoppers.size(); ++i) walls.push_back({casting.hoppers[i].name, infinity, key("hoppers", i)});
-  for (std::size_t i = 0; i < casting.cutouts.size(); ++i) walls.push_back({casting.cutouts[i].name, infinity, key("cutouts", i)});
-  for (std::size_t i = 0; i < casting.polygons.size(); ++i) walls.push_back({casting.polygons[i].name, infinity, key("polygons", i)});
+  const auto part = [](const char* list, std::size_t i, const char* field = "") { return InputPart{list, static_cast<int>(i), field}; };
+  for (std::size_t i = 0; i < casting.moulds.size(); ++i) walls.push_back({casting.moulds[i].name, infinity, part("moulds", i)});
+  for (std::size_t i = 0; i < casting.hoppers.size(); ++i) walls.push_back({casting.hoppers[i].name, infinity, part("hoppers", i)});
+  for (std::size_t i = 0; i < casting.cutouts.size(); ++i) walls.push_back({casting.cutouts[i].name, infinity, part("cutouts", i)});
+  for (std::size_t i = 0; i < casting.polygons.size(); ++i) walls.push_back({casting.polygons[i].name, infinity, part("polygons", i)});
   for (std::size_t i = 0; i < casting.hoppers.size(); ++i)
     if (casting.hoppers[i].gate_open_time > 0.0)
-      walls.push_back({casting.hoppers[i].name + "_gate", casting.hoppers[i].gate_open_time, key("hoppers", i) + ".gate_open_time"});
+      walls.push_back({casting.hoppers[i].name + "_gate", casting.hoppers[i].gate_open_time, part("hoppers", i, "gate_open_time")});
   return walls;
 }
 
@@ -114,7 +114,7 @@ CastingParticles2D build_casting(const Casting2D& casting, double r0, int layers
         solid.add(polygon);
         wall_solids[w].add(polygon);
       } catch (const std::invalid_argument& error) {
-        throw std::invalid_argument("key '" + out.walls[w].key + "' ('" + out.walls[w].name + "'): " + error.what());
+        throw InputError(out.walls[w].made_by, "('" + out.walls[w].name + "') " + error.what());
       }
     }
   out.surface = solid.boundary();
@@ -153,7 +153,7 @@ CastingParticles2D build_casting(const Casting2D& casting, double r0, int layers
         if (fill.size() * r0 * r0 >= target) break;
       }
       if (fill.size() * r0 * r0 < target)
-        throw std::invalid_argument("key 'hoppers." + std::to_string(index) + "' (hopper '" + h.name + "'): it holds " +
+        throw InputError({"hoppers", static_cast<int>(index), ""}, "(hopper '" + h.name + "') it holds " +
                                     std::to_string(fill.size() * r0 * r0) + " m^2 of mix, less than the mould cavity (" +
                                     std::to_string(target) + " m^2); make it higher or wider, or give fill_height");
     }

@@ -9,13 +9,14 @@
 
 #include "geometry/shapes.hpp"
 #include "geometry/wall_layers_2d.hpp"
+#include "geometry/input_error.hpp"
 
 namespace fibresph::geometry {
 
 struct CastingWall {
   std::string name;
   double removed_at = std::numeric_limits<double>::infinity();  // a gate opens (is removed) then
-  std::string key;  // the scene key that made it, for messages: "hoppers.0", "hoppers.0.gate_open_time"
+  InputPart made_by;  // the casting part that made it: {"hoppers", 0, ""}, {"hoppers", 0, "gate_open_time"}
 };
 
 struct CastingParticles2D {

@@ -1,4 +1,5 @@
 #include "geometry/fibre_seeding.hpp"
+#include "geometry/input_error.hpp"
 
 #include <array>
 #include <cmath>
@@ -89,14 +90,14 @@ double fibre_end_excess_mass(const FibreSeeding& fibres, double mix_density) {
 }
 
 template <int D>
-void seed_fibres(ParticleSet<D>& particles, const FibreSeeding& fibres, double r0, double mix_density) {
+void seed_fibres(ParticleSet<D>& particles, const FibreSeeding& fibres, double r0) {
   if (!fibres.wanted()) return;
   const int n = particles.fluid_count;
   const int wanted = fibre_count_for<D>(fibres, n * std::pow(r0, D));
   if (wanted <= 0) return;
-  const std::string key = fibres.count > 0 ? "fibres.count" : "fibres.volume_fraction";
+  const InputPart asked{"fibres", -1, fibres.count > 0 ? "count" : "volume_fraction"};
   if (2 * wanted > n)
-    throw std::invalid_argument("key '" + key + "': " + std::to_string(wanted) + " fibres need " + std::to_string(2 * wanted) +
+    throw InputError(asked, std::to_string(wanted) + " fibres need " + std::to_string(2 * wanted) +
                                 " end particles, but the mix has only " + std::to_string(n) + " particles");
   const ParticleGrid<D> grid(particles, r0);
   std::mt19937_64 random(fibres.seed);
@@ -126,7 +127,7 @@ void seed_fibres(ParticleSet<D>& particles, const FibreSeeding& fibres, double r
   }
   const int placed = static_cast<int>(particles.fibres.size());
   if (placed < wanted)
-    throw std::invalid_argument("key '" + key + "': only " + std::to_string(placed) + " of " + std::to_string(wanted) +
+    throw InputError(asked, "only " + std::to_string(placed) + " of " + std::to_string(wanted) +
                                 " fibres of length " + std::to_string(fibres.length) +
                                 " m fit in the mix (they must lie wholly inside it, without sharing an end)");
   for (const auto& fibre : particles.fibres)
@@ -140,7 +141,7 @@ template double fibre_volume<2>(const FibreSeeding&);
 template double fibre_volume<3>(const FibreSeeding&);
 template double fibre_end_excess_mass<2>(const FibreSeeding&, double);
 template double fibre_end_excess_mass<3>(const FibreSeeding&, double);
-template void seed_fibres<2>(ParticleSet<2>&, const FibreSeeding&, double, double);
-template void seed_fibres<3>(ParticleSet<3>&, const FibreSeeding&, double, double);
+template void seed_fibres<2>(ParticleSet<2>&, const FibreSeeding&, double);
+template void seed_fibres<3>(ParticleSet<3>&, const FibreSeeding&, double);
 
 }  // namespace fibresph::geometry

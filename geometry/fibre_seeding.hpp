@@ -43,9 +43,9 @@ template <int D>
 double fibre_end_excess_mass(const FibreSeeding& fibres, double mix_density);
 
 // Turns pairs of the particles' mix particles into fibres (kind fibre; mass and density those of
-// the mix parcel). Throws std::invalid_argument, naming the fibres.*
-// key, if the mix cannot hold them.
+// the mix parcel: the steel's excess weight is fibre_end_excess_mass, carried by the predictor).
+// Throws InputError, naming fibres.count or fibres.volume_fraction, if the mix cannot hold them.
 template <int D>
-void seed_fibres(ParticleSet<D>& particles, const FibreSeeding& fibres, double r0, double mix_density);
+void seed_fibres(ParticleSet<D>& particles, const FibreSeeding& fibres, double r0);
 
 }  // namespace fibresph::geometry

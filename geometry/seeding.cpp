@@ -7,6 +7,7 @@
 
 #include "geometry/casting_2d.hpp"
 #include "geometry/wall_layers_3d.hpp"
+#include "geometry/input_error.hpp"
 
 namespace fibresph::geometry {
 
@@ -116,12 +117,12 @@ FluidSeeds<D> seed_fluid_blocks(const SeedingInput<D>& input) {
     const auto& block = input.fluid[i];
     const auto points = lattice_points<D>(block.lower, block.upper, r0);
     if (points.empty())
-      throw std::invalid_argument("key 'fluid." + std::to_string(i) + "': the block is smaller than one particle spacing r0 = " +
+      throw InputError({"fluid", static_cast<int>(i), ""}, "the block is smaller than one particle spacing r0 = " +
                                   std::to_string(r0) + " m along some axis");
     for (const auto& x : points) {
       for (const auto& wall : input.walls)
         if (in_wall_layers(wall, x, input.layers * r0))
-          throw std::invalid_argument("key 'fluid." + std::to_string(i) + "': the block overlaps the wall layers of '" +
+          throw InputError({"fluid", static_cast<int>(i), ""}, "the block overlaps the wall layers of '" +
                                       wall.name + "'");
       fluid.position.push_back(x);
       fluid.velocity.push_back(block.velocity);
@@ -174,7 +175,7 @@ void seed_casting(const SeedingInput<D>& input, FluidSeeds<D>& fluid, std::vecto
   auto section = [](const Vec<D>& x) { return Vec<2>(x[0], x[D - 1]); };
   for (const auto& x : fluid.position)
     if (casting.solid.contains(section(x)) || distance_to_boundary(casting.surface, section(x)) < 0.5 * r0 * (1.0 - 1e-9))
-      throw std::invalid_argument("key 'fluid': a fluid block reaches into a wall of the casting geometry (mould, hopper, cut-out or polygon)");
+      throw InputError({"fluid", -1, ""}, "a fluid block reaches into a wall of the casting geometry (mould, hopper, cut-out or polygon)");
   const int rows = D == 2 ? 1 : static_cast<int>(std::lround(input.extrusion_length / r0));
   auto place = [&](const Vec<2>& p, int row) {
     Vec<D> x;
@@ -210,7 +211,7 @@ void seed_casting(const SeedingInput<D>& input, FluidSeeds<D>& fluid, std::vecto
 template <int D>
 void seed_meshes(const SeedingInput<D>& input, FluidSeeds<D>& fluid, std::vector<BoundarySeed<D>>& boundary) {
   if constexpr (D == 2) {
-    throw std::invalid_argument("key 'meshes': meshes are 3D walls; a 2D wall of your own shape is a polygon");
+    throw InputError({"meshes", -1, ""}, "meshes are 3D walls; a 2D wall of your own shape is a polygon");
   } else {
     const double r0 = input.r0;
     const int first = static_cast<int>(input.walls.size() + casting_walls(input.casting).size());
@@ -221,7 +222,7 @@ void seed_meshes(const SeedingInput<D>& input, FluidSeeds<D>& fluid, std::vector
       try {
         all.unite(solids.back());
       } catch (const std::invalid_argument& error) {
-        throw std::invalid_argument("key 'meshes' (mesh '" + m.name + "'): " + error.what());
+        throw InputError({"meshes", -1, ""}, "(mesh '" + m.name + "') " + error.what());
       }
     }
     fluid.keep_where([&](const Vec<3>& x) { return !all.contains(x) && all.distance(x) >= 0.5 * r0 * (1.0 - 1e-9); });
@@ -279,7 +280,7 @@ ParticleSet<D> seed_particles(const SeedingInput<D>& input) {
   if (!input.casting.empty()) seed_casting(input, fluid, boundary);
   if (!input.meshes.empty()) seed_meshes(input, fluid, boundary);
   auto particles = particle_set(input, fluid, boundary);
-  seed_fibres(particles, input.fibres, input.r0, input.density);
+  seed_fibres(particles, input.fibres, input.r0);
   return particles;
 }
 

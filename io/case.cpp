@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "io/scene_internal.hpp"
+
 namespace fibresph::io {
 
 template <int D>
@@ -11,6 +13,8 @@ Case<D> make_case(const Scene& scene) {
   Case<D> c{make_setup<D>(scene), {}};
   try {
     c.particles = geometry::seed_particles(c.setup.seeding);
+  } catch (const geometry::InputError& e) {
+    detail::fail(scene.source, detail::key_of(e.where()), e.what());
   } catch (const std::invalid_argument& e) {
     throw SceneError("scene '" + scene.source + "': " + e.what());
   }

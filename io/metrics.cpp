@@ -13,22 +13,57 @@
 
 namespace fibresph::io {
 
-const char* MetricsWriter::header() {
-  return "time,step,dt,kinetic_energy,max_speed,ppe_iterations,ppe_residual,viscous_iterations,"
-         "free_surface_particles,wall_seconds,rms_speed,volume_drift,spilled_fraction\n";
+namespace {
+
+// metrics.csv's columns: the name, how it is printed and where it comes from, in one place. The
+// fibre columns are there only for a run with fibres, and come after the extra columns (the order
+// of the files written before they moved here, which a resumed run appends to).
+struct Column {
+  const char* name;
+  const char* format;
+  double (*value)(const StepRecord&);
+  bool fibres_only = false;
+};
+
+const Column column_table[] = {
+    {"time", "%.10g", [](const StepRecord& r) { return r.time; }},
+    {"step", "%.0f", [](const StepRecord& r) { return static_cast<double>(r.step); }},
+    {"dt", "%.6g", [](const StepRecord& r) { return r.dt; }},
+    {"kinetic_energy", "%.8g", [](const StepRecord& r) { return r.kinetic_energy; }},
+    {"max_speed", "%.8g", [](const StepRecord& r) { return r.max_speed; }},
+    {"ppe_iterations", "%.0f", [](const StepRecord& r) { return static_cast<double>(r.ppe_iterations); }},
+    {"ppe_residual", "%.3e", [](const StepRecord& r) { return r.ppe_residual; }},
+    {"viscous_iterations", "%.0f", [](const StepRecord& r) { return static_cast<double>(r.viscous_iterations); }},
+    {"free_surface_particles", "%.0f", [](const StepRecord& r) { return static_cast<double>(r.free_surface_count); }},
+    {"wall_seconds", "%.3f", [](const StepRecord& r) { return r.wall_seconds; }},
+    {"rms_speed", "%.8g", [](const StepRecord& r) { return r.rms_speed; }},
+    {"volume_drift", "%.4e", [](const StepRecord& r) { return r.volume_drift; }},
+    {"spilled_fraction", "%.4e", [](const StepRecord& r) { return r.spilled_fraction; }},
+    {"fibre_length_error", "%.8g", [](const StepRecord& r) { return r.fibre_length_error; }, true},
+    {"fibre_extra_solves", "%.8g", [](const StepRecord& r) { return static_cast<double>(r.fibre_solves); }, true},
+    {"fibre_wall_contacts", "%.8g", [](const StepRecord& r) { return static_cast<double>(r.fibre_wall_contacts); }, true},
+};
+
+}  // namespace
+
+std::vector<std::string> MetricsWriter::columns(bool fibres, const std::vector<std::string>& extra) {
+  std::vector<std::string> names;
+  for (const auto& c : column_table)
+    if (!c.fibres_only) names.push_back(c.name);
+  names.insert(names.end(), extra.begin(), extra.end());
+  for (const auto& c : column_table)
+    if (fibres && c.fibres_only) names.push_back(c.name);
+  return names;
 }
 
-MetricsWriter::MetricsWriter(const std::filesystem::path& path, std::vector<std::string> extra_columns, bool append)
-    : path_(path), extra_(extra_columns.size()) {
+MetricsWriter::MetricsWriter(const std::filesystem::path& path, bool fibres, std::vector<std::string> extra_columns, bool append)
+    : path_(path), fibres_(fibres), extra_(extra_columns.size()) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | (append ? 0 : O_TRUNC), 0644);
   if (fd_ < 0) throw std::runtime_error("cannot open '" + path.string() + "': " + std::strerror(errno));
   if (append) return;
-  std::string h = header();
-  if (!extra_columns.empty()) {
-    h.pop_back();
-    for (const auto& c : extra_columns) h += "," + c;
-    h += "\n";
-  }
+  std::string h;
+  for (const auto& name : columns(fibres, extra_columns)) h += (h.empty() ? "" : ",") + name;
+  h += "\n";
   if (::write(fd_, h.data(), h.size()) != static_cast<ssize_t>(h.size()))
     throw std::runtime_error("cannot write '" + path.string() + "'");
 }
@@ -39,13 +74,17 @@ MetricsWriter::~MetricsWriter() {
 
 void MetricsWriter::write(const StepRecord& r, const std::vector<double>& extra) {
   if (extra.size() != extra_) throw std::logic_error("metrics row has the wrong number of extra values");
-  char line[1024];
-  int length = std::snprintf(line, sizeof line, "%.10g,%ld,%.6g,%.8g,%.8g,%d,%.3e,%d,%d,%.3f,%.8g,%.4e,%.4e", r.time, r.step,
-                             r.dt, r.kinetic_energy, r.max_speed, r.ppe_iterations, r.ppe_residual,
-                             r.viscous_iterations, r.free_surface_count, r.wall_seconds, r.rms_speed, r.volume_drift,
-                             r.spilled_fraction);
-  for (double value : extra)
-    length += std::snprintf(line + length, sizeof line - length, ",%.8g", value);
+  char line[2048];
+  int length = 0;
+  const auto print = [&](const char* format, double value) {
+    if (length > 0) line[length++] = ',';
+    length += std::snprintf(line + length, sizeof line - length, format, value);
+  };
+  for (const auto& c : column_table)
+    if (!c.fibres_only) print(c.format, c.value(r));
+  for (double value : extra) print("%.8g", value);
+  for (const auto& c : column_table)
+    if (fibres_ && c.fibres_only) print(c.format, c.value(r));
   length += std::snprintf(line + length, sizeof line - length, "\n");
   if (::write(fd_, line, length) != length) throw std::runtime_error("cannot write '" + path_.string() + "'");
 }

@@ -11,20 +11,23 @@ namespace fibresph::io {
 
 class MetricsWriter {
  public:
-  // extra_columns follow the standard ones; write() then takes one value for each. `append`: go on
-  // after the rows already there (a resumed run) instead of starting the file afresh.
-  explicit MetricsWriter(const std::filesystem::path& path, std::vector<std::string> extra_columns = {},
+  // The simulation's columns, then extra_columns (a casting's fill: write() takes one value for
+  // each), then with `fibres` the fibres' constraint error, extra solves and wall contacts.
+  // `append`: go on after the rows already there (a resumed run) instead of starting afresh.
+  explicit MetricsWriter(const std::filesystem::path& path, bool fibres = false, std::vector<std::string> extra_columns = {},
                          bool append = false);
   ~MetricsWriter();
   MetricsWriter(const MetricsWriter&) = delete;
   MetricsWriter& operator=(const MetricsWriter&) = delete;
 
   void write(const StepRecord& record, const std::vector<double>& extra = {});
-  static const char* header();
+  // The header's column names, in order.
+  static std::vector<std::string> columns(bool fibres, const std::vector<std::string>& extra = {});
 
  private:
   int fd_ = -1;
   std::filesystem::path path_;
+  bool fibres_ = false;
   std::size_t extra_ = 0;
 };
 

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "geometry/input_error.hpp"
 #include "sim/rheology.hpp"
 
 namespace fibresph::io::detail {
@@ -14,6 +15,10 @@ namespace fibresph::io::detail {
 // In 3D a casting is its cross-section in the x-z plane (z up) extruded along y: this is that
 // cross-section as a 2D scene's shapes.
 nlohmann::json cross_section(const nlohmann::json& scene);
+
+// The scene key of a part of the seeding input: {"hoppers", 0, "gate_open_time"} is
+// hoppers.0.gate_open_time (the seeding input's parts are named as the scene's lists are).
+std::string key_of(const geometry::InputPart& where);
 
 // The law of a scene's "material" (its "auto" model resolved), as the simulation will use it.
 Rheology rheology(const nlohmann::json& material);

@@ -159,7 +159,7 @@ void add_box_walls(const json& s, SceneSetup<D>& setup) {
 
 // The casting's shapes (in 3D its cross-section, extruded along y). Each wall that
 // geometry::casting_walls makes is matched to its shape by the scene key it names (moulds.0,
-// hoppers.1, ...); a hopper's gate is a no-slip wall of its own.
+// hoppers.1, ...): a gate (hoppers.1.gate_open_time) has no shape of its own and is no-slip.
 template <int D>
 void add_casting_walls(const Scene& scene, SceneSetup<D>& setup) {
   const json& s = scene.resolved;
@@ -167,8 +167,7 @@ void add_casting_walls(const Scene& scene, SceneSetup<D>& setup) {
   auto& casting = setup.seeding.casting;
   std::map<std::string, const json*> shape_of_key;
   const auto shape_key = [&](const char* list, std::size_t i) {
-    const std::string key = std::string(list) + "." + std::to_string(i);
-    shape_of_key[key] = &s[list][i];
+    shape_of_key[detail::key_of({list, static_cast<int>(i), ""})] = &s[list][i];
   };
   for (std::size_t i = 0; i < shapes["moulds"].size(); ++i) {
     const json& m = shapes["moulds"][i];
@@ -200,7 +199,7 @@ void add_casting_walls(const Scene& scene, SceneSetup<D>& setup) {
     shape_key("polygons", i);
   }
   for (const auto& made : geometry::casting_walls(casting)) {
-    const auto shape = shape_of_key.find(made.key);
+    const auto shape = shape_of_key.find(detail::key_of(made.made_by));
     WallSettings<D> wall{made.name, WallCondition::no_slip, Vec<D>::Zero()};
     if (shape != shape_of_key.end()) wall = wall_settings<D>(*shape->second, made.name, Vec<D>::Zero());
     wall.removed_at = made.removed_at;
@@ -217,6 +216,13 @@ void add_mesh_walls(const json& s, SceneSetup<D>& setup) {
 }
 
 }  // namespace
+
+std::string detail::key_of(const geometry::InputPart& where) {
+  std::string key = where.part;
+  if (where.index >= 0) key += "." + std::to_string(where.index);
+  if (!where.field.empty()) key += "." + where.field;
+  return key;
+}
 
 // material.model "auto": Herschel-Bulkley where n != 1, Bingham where tau0 > 0, else Newtonian.
 Rheology detail::rheology(const json& m) {

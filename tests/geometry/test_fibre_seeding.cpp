@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "geometry/input_error.hpp"
 #include "geometry/seeding.hpp"
 #include "sim/fibres.hpp"
 
@@ -114,8 +115,11 @@ TEST(FibreSeeding, RefusesMoreFibresThanTheMixHolds) {
   try {
     block_with_fibres<2>(0.2, 0.005, fibres);
     FAIL() << "no error";
-  } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("fibres.count"), std::string::npos) << error.what();
+  } catch (const InputError& error) {
+    // Named in the seeding input's own terms (io::make_case turns it into the key fibres.count).
+    EXPECT_EQ(error.where().part, "fibres") << error.what();
+    EXPECT_EQ(error.where().field, "count") << error.what();
+    EXPECT_NE(std::string(error.what()).find("fibres need"), std::string::npos) << error.what();
   }
 }
 
