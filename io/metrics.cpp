@@ -74,19 +74,21 @@ MetricsWriter::~MetricsWriter() {
 
 void MetricsWriter::write(const StepRecord& r, const std::vector<double>& extra) {
   if (extra.size() != extra_) throw std::logic_error("metrics row has the wrong number of extra values");
-  char line[2048];
-  int length = 0;
+  std::string line;
   const auto print = [&](const char* format, double value) {
-    if (length > 0) line[length++] = ',';
-    length += std::snprintf(line + length, sizeof line - length, format, value);
+    char text[64];  // the widest format, %.10g of a double, takes 17 characters
+    std::snprintf(text, sizeof text, format, value);
+    if (!line.empty()) line += ',';
+    line += text;
   };
   for (const auto& c : column_table)
     if (!c.fibres_only) print(c.format, c.value(r));
   for (double value : extra) print("%.8g", value);
   for (const auto& c : column_table)
     if (fibres_ && c.fibres_only) print(c.format, c.value(r));
-  length += std::snprintf(line + length, sizeof line - length, "\n");
-  if (::write(fd_, line, length) != length) throw std::runtime_error("cannot write '" + path_.string() + "'");
+  line += '\n';
+  if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
+    throw std::runtime_error("cannot write '" + path_.string() + "'");
 }
 
 void truncate_metrics(const std::filesystem::path& path, double time) {
