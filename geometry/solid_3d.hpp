@@ -45,9 +45,10 @@ class Solid3D {
   std::pair<Vec<3>, Vec<3>> bounding_box() const;
   bool contains(const Vec<3>& x) const;  // inside or on the surface
   SurfacePoint closest(const Vec<3>& x) const;
-  // The same, starting from a surface point found for a query near x: the search for a first
-  // candidate is skipped and the tree is pruned from its distance (points of a lattice queried
-  // in order). Where two triangles are equally near, either may be the one reported.
+  // The same, starting from a surface point that this solid's closest() returned for a query near
+  // x: the search for a first candidate is skipped and the tree is pruned from its distance
+  // (points of a lattice queried in order). Where two triangles are equally near (a point on the
+  // bisector of an edge), either may be the one reported, so the result can depend on the hint.
   SurfacePoint closest(const Vec<3>& x, const SurfacePoint& near) const;
   double distance(const Vec<3>& x) const { return closest(x).distance; }
 

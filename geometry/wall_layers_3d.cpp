@@ -74,7 +74,7 @@ std::vector<WallSeed3D> seed_wall_layers_3d(const Solid3D& solid, double r0, int
     for (long j = first[1]; j <= last[1]; ++j) {
       // A lower bound of the depth along the row: the distance to a surface changes by at most the
       // step c from one point to the next, so points farther than the layers are passed over
-      // without a query (the same points are kept, at a fraction of the queries away from walls).
+      // without a query (none of them would be kept).
       // Each query starts from the surface point of the one before it in the row.
       double depth_bound = -thickness;
       std::optional<SurfacePoint> previous;

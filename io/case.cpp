@@ -10,8 +10,9 @@ template <int D>
 Case<D> make_case(const Scene& scene) {
   if (scene.dimension != D)
     throw std::logic_error("make_case<" + std::to_string(D) + "> of a " + std::to_string(scene.dimension) + "D scene");
-  Case<D> c{make_setup<D>(scene), {}};
+  Case<D> c;
   try {
+    c.setup = make_setup<D>(scene);
     c.particles = geometry::seed_particles(c.setup.seeding);
   } catch (const geometry::InputError& e) {
     detail::fail(scene.source, detail::key_of(e.where()), e.what());

@@ -76,7 +76,7 @@ void MetricsWriter::write(const StepRecord& r, const std::vector<double>& extra)
   if (extra.size() != extra_) throw std::logic_error("metrics row has the wrong number of extra values");
   std::string line;
   const auto print = [&](const char* format, double value) {
-    char text[64];  // the widest format, %.10g of a double, takes 17 characters
+    char text[64];  // a %g number takes at most 17 characters, a %.0f count fewer (longer ones are cut)
     std::snprintf(text, sizeof text, format, value);
     if (!line.empty()) line += ',';
     line += text;

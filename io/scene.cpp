@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "geometry/casting_2d.hpp"
+#include "geometry/solid_2d.hpp"
 #include "geometry/solid_3d.hpp"
 #include "io/scene_internal.hpp"
 #include "io/scene_schema.hpp"
@@ -205,7 +206,6 @@ namespace {
 
 using detail::cross_section;
 
-// The 2D casting shapes: names, dimension, and the checks of section "bad geometry" of issue 3.
 // Fibres must be resolvable: thinner than a particle, longer than the kernel support (so the two
 // ends of a fibre are never neighbours of each other, paper section 3), shorter than any mould.
 void check_fibres(const std::string& source, const json& s, int d, double r0, double support) {
@@ -237,6 +237,8 @@ void check_fibres(const std::string& source, const json& s, int d, double r0, do
 void check_shapes(const std::string& source, const json& s, double r0, double support, const std::vector<double>& lo,
                   const std::vector<double>& hi);
 
+// The casting's shapes: names, a simple polygon for each polygon wall, the 3D cross-section's
+// rules, and the checks of the shapes against each other and the domain (check_shapes).
 void check_casting(const std::string& source, json& s, int d, double r0, double support, const std::vector<double>& lo,
                    const std::vector<double>& hi) {
   const char* lists[] = {"moulds", "hoppers", "cutouts", "polygons"};
@@ -246,6 +248,15 @@ void check_casting(const std::string& source, json& s, int d, double r0, double 
       json& item = s[lists[l]][i];
       if (item["name"].get<std::string>().empty()) item["name"] = singular[l] + std::to_string(i);
     }
+  for (std::size_t i = 0; i < s["polygons"].size() && d == 2; ++i) {
+    std::vector<Vec<2>> vertices;
+    for (const auto& x : s["polygons"][i]["vertices"]) vertices.push_back(Vec<2>(x[0].get<double>(), x[1].get<double>()));
+    try {
+      geometry::Solid2D().add(vertices);
+    } catch (const std::invalid_argument& error) {
+      fail(source, "polygons." + std::to_string(i) + ".vertices", error.what());
+    }
+  }
   const bool any = !s["moulds"].empty() || !s["hoppers"].empty() || !s["cutouts"].empty() || !s["polygons"].empty();
   if (d == 2 || !any) return check_shapes(source, s, r0, support, lo, hi);
   if (!s["polygons"].empty())
@@ -345,7 +356,6 @@ void check_shapes(const std::string& source, const json& s, double r0, double su
   }
 }
 
-// Fills defaults that depend on other keys, then checks what single keys cannot.
 // Defaults that depend on the dimension or on other keys.
 void fill_derived_defaults(json& s, int d) {
   if (!s.contains("gravity")) {

@@ -7,7 +7,6 @@
 
 #include "geometry/casting_2d.hpp"
 #include "geometry/fibre_seeding.hpp"
-#include "geometry/solid_2d.hpp"
 #include "io/scene.hpp"
 #include "io/scene_internal.hpp"
 #include "sim/kernel.hpp"
@@ -190,11 +189,6 @@ void add_casting_walls(const Scene& scene, SceneSetup<D>& setup) {
     const json& p = shapes["polygons"][i];
     geometry::PolygonWall2D polygon{p["name"], {}};
     for (const auto& x : p["vertices"]) polygon.vertices.push_back(vec2(x));
-    try {
-      geometry::Solid2D().add(polygon.vertices);
-    } catch (const std::invalid_argument& error) {
-      detail::fail(scene.source, "polygons." + std::to_string(i) + ".vertices", error.what());
-    }
     casting.polygons.push_back(polygon);
     shape_key("polygons", i);
   }

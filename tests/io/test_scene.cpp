@@ -116,7 +116,7 @@ TEST(Scene, MissingFileIsNamed) {
 TEST(Scene, EveryExampleLoads) {
   for (const char* name : {"dam_break_2d.json", "poiseuille_bingham_2d.json", "hydrostatic_tank_2d.json",
                            "hydrostatic_tank_3d.json", "bingham_block_2d.json"})
-    EXPECT_NO_THROW(load_scene(std::string(FIBRESPH_SOURCE_DIR) + "/examples/" + name)) << name;
+    EXPECT_NO_THROW(check_case(load_scene(std::string(FIBRESPH_SOURCE_DIR) + "/examples/" + name))) << name;
 }
 
 // docs/scene-format.md is generated from the schema; it must not drift.

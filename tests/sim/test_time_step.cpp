@@ -35,8 +35,12 @@ TEST(TimeStep, EachLimitIsItsFormula) {
   EXPECT_DOUBLE_EQ(limits.force, 0.25 * std::sqrt(h / 9.81));                 // c sqrt(h / |g|)
   EXPECT_DOUBLE_EQ(limits.pressure, 0.5 * h / std::sqrt(2.0 * p / 2000.0));  // c_p h / sqrt(2 p / rho)
   EXPECT_DOUBLE_EQ(limits.dt, std::min({limits.cfl, limits.force, limits.pressure}));
-  // automatic: explicit viscosity only where its own limit does not bind.
-  EXPECT_EQ(limits.explicit_viscosity, limits.viscous >= limits.dt);
+  // automatic: explicit viscosity only where its own limit does not bind. Here it would (5e-4 s
+  // against the CFL's 1e-3 s), so the step stays at 1e-3 s and the viscous term goes implicit;
+  // a thin mix (mu = 1 Pa s: 2.5e-2 s) is explicit.
+  EXPECT_DOUBLE_EQ(limits.dt, 1e-3);
+  EXPECT_FALSE(limits.explicit_viscosity);
+  EXPECT_TRUE(time_step(s, speed, 1.0, p).explicit_viscosity);
 }
 
 TEST(TimeStep, TheSmallestLimitIsTakenAndTheSchemesChooseTheViscousOne) {

@@ -7,6 +7,7 @@
 // sanitizers.
 #include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 #include <sys/wait.h>
@@ -41,6 +42,9 @@ inline std::filesystem::path casting_run_folder() {
     ~OwnRun() { std::filesystem::remove_all(dir); }
   };
   static const OwnRun own;
+  if (own.status != 0)
+    throw std::runtime_error("the shared casting run failed (exit " + std::to_string(own.status) + "): " +
+                             casting_run_scene() + casting_run_options);
   return own.dir;
 }
 
