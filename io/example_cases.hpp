@@ -25,7 +25,7 @@ std::unique_ptr<Simulation<D>> make_simulation(const std::string& example, const
 }
 
 // The scheme that holds a mix at rest and lets a flowing one stop (docs/validation.md, "Arrest and
-// volume"): the predictor carries the pressure; the corrector takes the exact (kernel-corrected)
+// volume"), the default of a scene whose mix has a yield stress: the predictor carries the pressure; the corrector takes the exact (kernel-corrected)
 // gradient while the mix is calm and the symmetric one in violent flow (adaptive: a casting's pour,
 // which the corrected form alone does not survive); the PPE keeps the packing (volume relaxation
 // 0.01 s). Air pockets enclosed by the mix are free surfaces, as in the paper's scheme: holding
@@ -35,7 +35,8 @@ inline std::vector<std::string> arrest_scheme() {
   return {"pressure.scheme=carried", "pressure.gradient=adaptive", "pressure.volume_relaxation=0.01"};
 }
 
-// The paper's scheme (the program's defaults): the plain projection with the symmetric gradient.
+// The paper's scheme (the default of a scene without a yield stress): the plain projection with the
+// symmetric gradient.
 inline std::vector<std::string> paper_scheme() {
   return {"pressure.scheme=plain", "pressure.gradient=symmetric", "pressure.volume_relaxation=0"};
 }

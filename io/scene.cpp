@@ -14,6 +14,7 @@
 #include "io/scene_internal.hpp"
 #include "io/scene_schema.hpp"
 #include "sim/kernel.hpp"
+#include "sim/pressure_scheme.hpp"
 #include "sim/wall_condition.hpp"
 
 namespace fibresph::io {
@@ -537,6 +538,22 @@ void check_material(const std::string& source, const json& s) {
              " Pa s, the law's largest viscosity), about " + show(steps) + " steps to time.end; use \"implicit\" or a smaller material.m");
 }
 
+// The pressure step's defaults follow the mix (model only what a scene needs): a mix with a yield
+// stress must be able to stop, so it takes the arrest scheme (io::arrest_scheme(), docs/validation.md
+// "Arrest and volume"): the pressure carried in the predictor, the adaptive gradient and the volume
+// relaxation that the corrected gradient needs to stay at rest. A mix without one keeps the paper's
+// plain scheme, which the dam break and the channels are validated with, and pays nothing for it.
+void fill_pressure_defaults(json& s) {
+  json& p = s["pressure"];
+  if (p["scheme"] == "auto") p["scheme"] = detail::rheology(s["material"]).yield_stress() > 0.0 ? "carried" : "plain";
+  // The incremental scheme solves for the increment with the corrected gradient and no relaxation
+  // (the hydrostatic tanks); with the relaxation on top, the bench's 16-deep tank ran away at 4.8 s.
+  const auto steps = pressure_scheme_steps(p["scheme"]);
+  const bool carried = steps.carries_pressure && !steps.solves_increment;
+  if (p["gradient"] == "auto") p["gradient"] = carried ? "adaptive" : "symmetric";
+  if (!p.contains("volume_relaxation")) p["volume_relaxation"] = carried ? 0.01 : 0.0;
+}
+
 // What the schema cannot check key by key: derived defaults, then the checks that involve several
 // keys, in the order a user would fix them.
 void finish(const std::string& source, json& s, int d) {
@@ -554,6 +571,7 @@ void finish(const std::string& source, json& s, int d) {
   check_inclusions(source, s, d);
   check_box_walls(source, s, d);
   check_material(source, s);
+  fill_pressure_defaults(s);
 }
 
 int dimension_of(const std::string& source, const json& raw) {

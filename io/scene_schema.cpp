@@ -36,6 +36,12 @@ KeySpec number(std::string path, json def, std::string unit, std::string doc, st
   k.doc = std::move(doc);
   return k;
 }
+// A number whose default depends on other keys (its doc says how; io/scene.cpp fills it in).
+KeySpec derived_number(std::string path, std::string unit, std::string doc, std::optional<double> min = {}) {
+  KeySpec k = number(std::move(path), json(), std::move(unit), std::move(doc), min);
+  k.required = false;
+  return k;
+}
 KeySpec positive(std::string path, json def, std::string unit, std::string doc, std::optional<double> max = {}) {
   return number(std::move(path), std::move(def), std::move(unit), std::move(doc), 0.0, max, true);
 }
@@ -135,8 +141,11 @@ KeySpec pressure_scheme_key() {
   const auto& schemes = pressure_schemes();
   for (std::size_t k = 0; k < schemes.size(); ++k)
     doc += std::string(k ? ";" : "") + " " + schemes[k].name + ", " + schemes[k].doc;
-  const auto names = pressure_scheme_names();
-  return choice("pressure.scheme", names.front(), names, doc + ".");
+  auto names = pressure_scheme_names();
+  names.insert(names.begin(), "auto");
+  return choice("pressure.scheme", "auto", names,
+                doc + "; auto, carried where the mix has a yield stress (it must be able to stop: docs/validation.md, \"Arrest and "
+                      "volume\") and plain otherwise (model only what a scene needs).");
 }
 
 // fibres.constraint from the registry of fibre constraints (sim/fibre_constraint.hpp).
@@ -327,12 +336,12 @@ std::vector<KeySpec> pressure_keys() {
       positive("pressure.tolerance", 1e-8, "-", "Relative residual of the PPE solve.", 1e-2),
       integer("pressure.max_iterations", 2000, 1, 1000000, "Iteration limit of a Krylov PPE solve."),
       pressure_scheme_key(),
-      choice("pressure.gradient", "symmetric", {"symmetric", "corrected", "adaptive"},
-             "Pressure gradient of the corrector (eq. 10): symmetric, sum V_b (p_a + p_b) grad W (Cummins & Rudman 1999; pair forces equal and opposite, stable in splashes and wall impact), corrected, the kernel-corrected difference form (exact for linear fields, unstable in thin sheets and impacts); negative pressure between mix particles counts as zero where there is a free surface; exact at rest, the choice for a yield-stress mix that must stop); adaptive, corrected while the mix's rms speed is below pressure.calm_speed and symmetric from three times it (a casting: symmetric through its pour, corrected as it comes to rest). pressure.scheme = incremental always uses corrected."),
+      choice("pressure.gradient", "auto", {"auto", "symmetric", "corrected", "adaptive"},
+             "Pressure gradient of the corrector (eq. 10): symmetric, sum V_b (p_a + p_b) grad W (Cummins & Rudman 1999; pair forces equal and opposite, stable in splashes and wall impact), corrected, the kernel-corrected difference form (exact for linear fields, unstable in thin sheets and impacts); negative pressure between mix particles counts as zero where there is a free surface; exact at rest, the choice for a yield-stress mix that must stop); adaptive, corrected while the mix's rms speed is below pressure.calm_speed and symmetric from three times it (a casting: symmetric through its pour, corrected as it comes to rest). pressure.scheme = incremental always uses corrected. auto, adaptive with pressure.scheme = carried and symmetric otherwise."),
       positive("pressure.calm_speed", 0.01, "m/s",
                "pressure.gradient = adaptive: the mix's rms speed below which the corrector takes the corrected gradient; it goes back to the symmetric one above three times this speed."),
-      number("pressure.volume_relaxation", 0.0, "s",
-             "Density invariance (Asai et al. 2012): the PPE also relaxes each particle's packing towards the rest lattice's with this relaxation time (at most half the error per step), so that a free-surface body keeps its volume; where a free surface truncates the support only compression counts (sim/volume_correction.hpp). 0 = off.", 0.0),
+      derived_number("pressure.volume_relaxation", "s",
+                     "Density invariance (Asai et al. 2012): the PPE also relaxes each particle's packing towards the rest lattice's with this relaxation time (at most half the error per step), so that a free-surface body keeps its volume; where a free surface truncates the support only compression counts (sim/volume_correction.hpp). 0 = off. Default 0.01 s with pressure.scheme = carried (its corrected gradient grows round-off without it), 0 otherwise.", 0.0),
       boolean("pressure.clamp_tension", true,
               "With the symmetric gradient, negative pressure counts as zero in the corrector wherever the mix has a free surface (it cannot pull on itself; the tension of an impact would collapse particles). Closed regions are left alone."),
       boolean("pressure.laplacian_correction", true,

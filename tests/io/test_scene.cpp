@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "io/case.hpp"
 #include "io/scene.hpp"
@@ -31,6 +33,30 @@ TEST(Scene, FillsDefaults) {
   const auto setup = make_setup<2>(s);
   EXPECT_EQ(setup.settings.rheology.law_name(), "newtonian");
   EXPECT_EQ(setup.seeding.fluid.size(), 1u);
+}
+
+// The pressure step's defaults follow the mix: a yield stress takes the arrest scheme (it must
+// be able to stop), anything else the paper's plain scheme; a key the scene sets is kept.
+TEST(Scene, PressureDefaultsFollowTheMix) {
+  auto pressure = [](const std::vector<std::string>& overrides) {
+    const auto p = parse_scene(minimal, "m.json", overrides).resolved["pressure"];
+    return p["scheme"].get<std::string>() + " " + p["gradient"].get<std::string>() + " " +
+           std::to_string(p["volume_relaxation"].get<double>());
+  };
+  EXPECT_EQ(pressure({}), "plain symmetric 0.000000");
+  EXPECT_EQ(pressure({"material.tau0=50"}), "carried adaptive 0.010000");
+  EXPECT_EQ(pressure({"material.tau0=50", "material.n=0.8"}), "carried adaptive 0.010000");
+  EXPECT_EQ(pressure({"material.model=\"casson\"", "material.tau0=50"}), "carried adaptive 0.010000");
+  EXPECT_EQ(pressure({"material.n=0.8"}), "plain symmetric 0.000000");
+  EXPECT_EQ(pressure({"material.tau0=50", "pressure.scheme=plain"}), "plain symmetric 0.000000");
+  EXPECT_EQ(pressure({"material.tau0=50", "pressure.gradient=corrected"}), "carried corrected 0.010000");
+  EXPECT_EQ(pressure({"material.tau0=50", "pressure.volume_relaxation=0"}), "carried adaptive 0.000000");
+  EXPECT_EQ(pressure({"pressure.scheme=carried"}), "carried adaptive 0.010000");
+  EXPECT_EQ(pressure({"pressure.scheme=incremental"}), "incremental symmetric 0.000000");
+  const auto setup = make_setup<2>(parse_scene(minimal, "m.json", {"material.tau0=50"}));
+  EXPECT_TRUE(setup.settings.pressure_steps.carries_pressure);
+  EXPECT_TRUE(setup.settings.adaptive_pressure_gradient());
+  EXPECT_DOUBLE_EQ(setup.settings.volume_relaxation, 0.01);
 }
 
 TEST(Scene, OverridesByDottedPath) {

@@ -32,11 +32,11 @@ TEST_P(StiffBlock, StaysAtRest) {
 
 // The same block with a yield stress its weight overcomes (tau0 = 200 Pa < rho g H = 1.2 kPa)
 // slumps and spreads; with time.rest_speed the run ends once it has settled, well before
-// time.end. The threshold is 1 cm/s and not lower because with the paper's plain scheme the
-// settled heap keeps creeping at an rms speed of 5-6 mm/s (the same at r0 = 2.5 mm; the arrest
-// scheme of tests/validation/test_arrest.cpp stops a slump, docs/validation.md).
+// time.end. It runs with the default scheme of a yield-stress mix (the arrest scheme) and the
+// issue's criterion, 1 mm/s; with the paper's plain scheme the settled heap keeps creeping at an
+// rms speed of 5-6 mm/s and never meets it (docs/validation.md, "Arrest and volume").
 TEST(SlumpingBlock, ComesToRestAndTheRunEndsThere) {
-  constexpr double rest_speed = 1e-2, rest_duration = 0.1, end = 5.0;
+  constexpr double rest_speed = 1e-3, rest_duration = 0.1, end = 5.0;
   auto sim = testing::make_simulation<2>(
       "bingham_block_2d.json", {"material.tau0=200", "resolution.r0=0.005", io::assignment("time.end", end),
                                 // a floor wide enough that the heap never reaches its side walls
