@@ -2,6 +2,8 @@
 
 #include <Eigen/LU>
 
+#include "sim/step_context.hpp"
+
 namespace fibresph {
 
 template <int D>
@@ -26,9 +28,11 @@ void KernelCorrection<D>::compute(const NeighbourList<D>& neighbours, const Eige
 }
 
 template <int D>
-void velocity_gradient(const NeighbourList<D>& neighbours, const KernelCorrection<D>& correction,
-                       const WallModel<D>& walls, const Eigen::VectorXd& volume, int fluid_count,
-                       const VecArray<D>& velocity, std::vector<Mat<D>>& gradient) {
+void velocity_gradient(const StepContext<D>& step, const VecArray<D>& velocity, std::vector<Mat<D>>& gradient) {
+  const auto& neighbours = step.neighbours;
+  const auto& walls = step.walls;
+  const auto& volume = step.volume;
+  const int fluid_count = step.fluid_count();
   const int rows = neighbours.rows();
   gradient.resize(rows);
 #pragma omp parallel for schedule(static)
@@ -41,15 +45,13 @@ void velocity_gradient(const NeighbourList<D>& neighbours, const KernelCorrectio
                                         : Vec<D>(-walls.viscous_difference(b, neighbours.r(p), a, ua));
       g.noalias() += volume[b] * du * neighbours.grad_w(p).transpose();
     }
-    gradient[a] = g * correction.matrix[a].transpose();
+    gradient[a] = g * step.correction.matrix[a].transpose();
   }
 }
 
 template struct KernelCorrection<2>;
 template struct KernelCorrection<3>;
-template void velocity_gradient<2>(const NeighbourList<2>&, const KernelCorrection<2>&, const WallModel<2>&,
-                                   const Eigen::VectorXd&, int, const VecArray<2>&, std::vector<Mat<2>>&);
-template void velocity_gradient<3>(const NeighbourList<3>&, const KernelCorrection<3>&, const WallModel<3>&,
-                                   const Eigen::VectorXd&, int, const VecArray<3>&, std::vector<Mat<3>>&);
+template void velocity_gradient<2>(const StepContext<2>&, const VecArray<2>&, std::vector<Mat<2>>&);
+template void velocity_gradient<3>(const StepContext<3>&, const VecArray<3>&, std::vector<Mat<3>>&);
 
 }  // namespace fibresph

@@ -23,11 +23,12 @@ struct KernelCorrection {
   }
 };
 
+template <int D>
+struct StepContext;  // sim/step_context.hpp
+
 // G_a = du_i/dx_j of fluid particle a, with wall ghosts for boundary neighbours.
 template <int D>
-void velocity_gradient(const NeighbourList<D>& neighbours, const KernelCorrection<D>& correction,
-                       const WallModel<D>& walls, const Eigen::VectorXd& volume, int fluid_count,
-                       const VecArray<D>& velocity, std::vector<Mat<D>>& gradient);
+void velocity_gradient(const StepContext<D>& step, const VecArray<D>& velocity, std::vector<Mat<D>>& gradient);
 
 // gd = sqrt(2 D:D), D = (G + G^T) / 2.
 template <int D>

@@ -19,68 +19,58 @@ PressureProjection<D>::PressureProjection(const SimulationSettings<D>& settings)
 
 template <int D>
 template <class PairTerm>
-Vec<D> PressureProjection<D>::gradient_sum(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                                           const WallModel<D>& walls, const Eigen::VectorXd& volume, double dt,
-                                           const VecArray<D>& u_star, PairTerm term) const {
-  const int n = particles.fluid_count;
+Vec<D> PressureProjection<D>::gradient_sum(int a, const StepContext<D>& step, const VecArray<D>& u_star,
+                                           PairTerm term) const {
+  const auto& neighbours = step.neighbours;
+  const int n = step.fluid_count();
   const Vec<D> ua = u_star.col(a);
-  const double rho = particles.density[a];
+  const double rho = step.particles.density[a];
   const double fa = field_[a];
   Vec<D> sum = Vec<D>::Zero();
   for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
     const int b = neighbours.neighbour(p);
     // A boundary particle's ghost value is built from a alone (WallModel), so a owns it.
     const double fb = b < n ? field_[b]
-                            : fa + walls.pressure_difference(b, a, neighbours.r(p), ua, rho, dt,
-                                                             increment_);
-    sum += volume[b] * term(b < n ? b : a, fa, fb) * neighbours.grad_w(p);
+                            : fa + step.walls.pressure_difference(b, a, neighbours.r(p), ua, rho, step.dt, increment_);
+    sum += step.volume[b] * term(b < n ? b : a, fa, fb) * neighbours.grad_w(p);
   }
   return sum;
 }
 
 template <int D>
-Vec<D> PressureProjection<D>::solved_gradient(int a, const ParticleSet<D>& particles,
-                                              const NeighbourList<D>& neighbours,
-                                              const KernelCorrection<D>& correction,
-                                              const WallModel<D>& walls, const Eigen::VectorXd& volume,
-                                              double dt, const VecArray<D>& u_star, bool hold_tension) const {
+Vec<D> PressureProjection<D>::solved_gradient(int a, const StepContext<D>& step, const VecArray<D>& u_star,
+                                              bool hold_tension) const {
   // A wall ghost (owned by a) extrapolates a's own pressure: its difference stays linear.
-  return correction.matrix[a] * gradient_sum(a, particles, neighbours, walls, volume, dt, u_star,
-                                             [&](int owner, double fa, double fb) {
-                                               return !hold_tension || owner == a ? fb - fa
-                                                                                  : tension_free(owner, fb) - tension_free(a, fa);
-                                             });
+  return step.correction.matrix[a] * gradient_sum(a, step, u_star, [&](int owner, double fa, double fb) {
+           return !hold_tension || owner == a ? fb - fa : tension_free(owner, fb) - tension_free(a, fa);
+         });
 }
 
 template <int D>
-Vec<D> PressureProjection<D>::symmetric_gradient(int a, const ParticleSet<D>& particles,
-                                                 const NeighbourList<D>& neighbours, const WallModel<D>& walls,
-                                                 const Eigen::VectorXd& volume, double dt,
-                                                 const VecArray<D>& u_star) const {
-  return gradient_sum(a, particles, neighbours, walls, volume, dt, u_star, [&](int owner, double fa, double fb) {
+Vec<D> PressureProjection<D>::symmetric_gradient(int a, const StepContext<D>& step, const VecArray<D>& u_star) const {
+  return gradient_sum(a, step, u_star, [&](int owner, double fa, double fb) {
     return tension_free(a, fa) + tension_free(owner, fb);
   });
 }
 
 template <int D>
-PressureReport PressureProjection<D>::solve(ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                                            const KernelCorrection<D>& correction,
-                                            const WallModel<D>& walls, const Eigen::VectorXd& volume,
-                                            double dt, const VecArray<D>& u_star, bool increment) {
+PressureReport PressureProjection<D>::solve(const StepContext<D>& step, const VecArray<D>& u_star, bool increment) {
+  auto& particles = step.particles;
+  const auto& volume = step.volume;
   PressureReport report;
   increment_ = increment;
   const int n = particles.fluid_count;
   set_surface_values(particles);
-  volume_correction_.measure(particles, neighbours, volume);
+  volume_correction_.measure(particles, step.neighbours, volume);
   report.volume_drift = volume_correction_.volume_drift(volume, n);
-  report.unknowns = classify_groups(particles, neighbours);
-  assemble(particles, neighbours, correction, walls, volume, dt, u_star);
+  report.unknowns = classify_groups(particles, step.neighbours);
+  assemble(step, u_star);
   if (report.unknowns > 0 && !solver_->compute_same_unknowns(matrix_)) {
     report.converged = false;
     report.residual = std::numeric_limits<double>::quiet_NaN();
     return report;
   }
-  solve_sweeps(particles, neighbours, correction, walls, volume, dt, u_star, report);
+  solve_sweeps(step, u_star, report);
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) particles.pressure[a] = increment ? particles.pressure[a] + field_[a] : field_[a];
   return report;
@@ -129,17 +119,16 @@ int PressureProjection<D>::classify_groups(const ParticleSet<D>& particles, cons
 }
 
 template <int D>
-void PressureProjection<D>::assemble(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                                     const KernelCorrection<D>& correction, const WallModel<D>& walls,
-                                     const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star) {
+void PressureProjection<D>::assemble(const StepContext<D>& step, const VecArray<D>& u_star) {
   // One row per fluid particle, in particle order, so that a solver may keep its preconditioner
   // from step to step (LinearSolver::compute_same_unknowns). A free-surface particle's row is
   // decoupled, d p_a = 0 with d the row's Laplacian diagonal: its value is known (field_), its
   // column moves to the neighbours' right-hand sides, and with a zero right-hand side and a zero
   // start it contributes nothing to the residual, so CG takes the steps it took on the interior
   // unknowns alone.
-  const int n = particles.fluid_count;
-  const auto& dirichlet = particles.free_surface;
+  const auto& neighbours = step.neighbours;
+  const int n = step.fluid_count();
+  const auto& dirichlet = step.particles.free_surface;
   unknown_volume_.resize(n);
   tie_rhs_.setZero(n);
   std::vector<int> start(n + 1, 0);
@@ -157,7 +146,7 @@ void PressureProjection<D>::assemble(const ParticleSet<D>& particles, const Neig
   solution_.resize(n);
   truncation_.resize(D, n);
 #pragma omp parallel for schedule(static)
-  for (int a = 0; a < n; ++a) assemble_row(a, particles, neighbours, correction, walls, volume, dt, u_star, start[a]);
+  for (int a = 0; a < n; ++a) assemble_row(a, step, u_star, start[a]);
   matrix_.resize(n, n);
   matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
 }
@@ -167,10 +156,11 @@ void PressureProjection<D>::assemble(const ParticleSet<D>& particles, const Neig
 // ghosts' pressure differences on the right-hand side, and s_a = sum_b c_ab r_ab, the truncation
 // vector of the deferred Laplacian correction.
 template <int D>
-void PressureProjection<D>::assemble_row(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                                         const KernelCorrection<D>& correction, const WallModel<D>& walls,
-                                         const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star,
-                                         int first_entry) {
+void PressureProjection<D>::assemble_row(int a, const StepContext<D>& step, const VecArray<D>& u_star, int first_entry) {
+  const auto& particles = step.particles;
+  const auto& neighbours = step.neighbours;
+  const auto& volume = step.volume;
+  const double dt = step.dt;
   const int n = particles.fluid_count;
   const auto& dirichlet = particles.free_surface;
   const int diagonal_entry = first_entry;
@@ -188,13 +178,13 @@ void PressureProjection<D>::assemble_row(int a, const ParticleSet<D>& particles,
     truncation += c * neighbours.r(p);
     if (b < n) {
       // Boundary neighbours carry a's own u* in the divergence: their share is the Neumann term.
-      divergence += volume[b] * (u_star.col(b) - ua).dot(correction.corrected_gradient(a, p, neighbours));
+      divergence += volume[b] * (u_star.col(b) - ua).dot(step.correction.corrected_gradient(a, p, neighbours));
       if (!dirichlet[b])
         triplets_[t++] = {a, b, -c};
       else
         rhs += c * field_[b];  // known Dirichlet value
     } else {
-      rhs += c * walls.pressure_difference(b, a, neighbours.r(p), ua, rho, dt, increment_);
+      rhs += c * step.walls.pressure_difference(b, a, neighbours.r(p), ua, rho, dt, increment_);
     }
   }
   unknown_volume_[a] = volume[a];
@@ -219,12 +209,9 @@ void PressureProjection<D>::assemble_row(int a, const ParticleSet<D>& particles,
 // right-hand side adds s_a . grad p_a of the previous sweep's solution, until it changes by less
 // than pressure.laplacian_tolerance.
 template <int D>
-void PressureProjection<D>::solve_sweeps(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                                         const KernelCorrection<D>& correction, const WallModel<D>& walls,
-                                         const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star,
-                                         PressureReport& report) {
-  const int n = particles.fluid_count;
-  const auto& dirichlet = particles.free_surface;
+void PressureProjection<D>::solve_sweeps(const StepContext<D>& step, const VecArray<D>& u_star, PressureReport& report) {
+  const int n = step.fluid_count();
+  const auto& dirichlet = step.particles.free_surface;
   rhs_ = base_rhs_;
   const int sweeps = report.unknowns == 0 ? 0 : settings_.laplacian_correction ? 1 + settings_.laplacian_sweeps : 1;
   for (int sweep = 0; sweep < sweeps; ++sweep) {
@@ -232,8 +219,7 @@ void PressureProjection<D>::solve_sweeps(const ParticleSet<D>& particles, const 
 #pragma omp parallel for schedule(static)
       for (int a = 0; a < n; ++a) {
         if (dirichlet[a]) continue;
-        rhs_[a] = base_rhs_[a] + truncation_.col(a).dot(solved_gradient(a, particles, neighbours, correction, walls,
-                                                                        volume, dt, u_star));
+        rhs_[a] = base_rhs_[a] + truncation_.col(a).dot(solved_gradient(a, step, u_star));
       }
       previous_ = solution_;
     }
@@ -272,9 +258,10 @@ void PressureProjection<D>::make_compatible(Eigen::VectorXd& rhs, int fluid_coun
 }
 
 template <int D>
-void PressureProjection<D>::correct(ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                                    const KernelCorrection<D>& correction, const WallModel<D>& walls,
-                                    const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star) {
+void PressureProjection<D>::correct(const StepContext<D>& step, const VecArray<D>& u_star) {
+  auto& particles = step.particles;
+  const auto& neighbours = step.neighbours;
+  const double dt = step.dt;
   const int n = particles.fluid_count;
   VecArray<D> gradient(D, n);
   // The incremental scheme always takes the corrected form: it accumulates grad p step after
@@ -282,8 +269,7 @@ void PressureProjection<D>::correct(ParticleSet<D>& particles, const NeighbourLi
   const bool symmetric = symmetric_;
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a)
-    gradient.col(a) = symmetric ? symmetric_gradient(a, particles, neighbours, walls, volume, dt, u_star)
-                      : solved_gradient(a, particles, neighbours, correction, walls, volume, dt, u_star, !increment_);
+    gradient.col(a) = symmetric ? symmetric_gradient(a, step, u_star) : solved_gradient(a, step, u_star, !increment_);
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a)
     particles.velocity.col(a) = u_star.col(a) - dt / particles.density[a] * gradient.col(a);

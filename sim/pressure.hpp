@@ -24,6 +24,7 @@
 #include "sim/linear_solver.hpp"
 #include "sim/neighbours.hpp"
 #include "sim/settings.hpp"
+#include "sim/step_context.hpp"
 #include "sim/volume_correction.hpp"
 
 namespace fibresph {
@@ -44,9 +45,7 @@ class PressureProjection {
 
   // Sets particles.pressure on fluid particles; needs particles.free_surface. With increment the
   // unknown is p_n+1 - p_n (Dirichlet -p_n on the surface), otherwise p_n+1.
-  PressureReport solve(ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                       const KernelCorrection<D>& correction, const WallModel<D>& walls,
-                       const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star, bool increment);
+  PressureReport solve(const StepContext<D>& step, const VecArray<D>& u_star, bool increment);
 
   // particles.velocity = u* - dt / rho grad(solved pressure) on fluid particles, and
   // particles.pressure_gradient updated to grad p_n+1.
@@ -54,9 +53,7 @@ class PressureProjection {
   void use_symmetric_gradient(bool symmetric) { symmetric_ = symmetric; }
   bool symmetric_gradient() const { return symmetric_; }
 
-  void correct(ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-               const KernelCorrection<D>& correction, const WallModel<D>& walls,
-               const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star);
+  void correct(const StepContext<D>& step, const VecArray<D>& u_star);
 
  private:
   // The steps of solve(): the free-surface particles' known values into field_; the closed groups
@@ -64,33 +61,20 @@ class PressureProjection {
   // its Laplacian-correction sweeps, which fills field_.
   void set_surface_values(const ParticleSet<D>& particles);
   int classify_groups(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours);
-  void assemble(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                const KernelCorrection<D>& correction, const WallModel<D>& walls, const Eigen::VectorXd& volume,
-                double dt, const VecArray<D>& u_star);
-  void assemble_row(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                    const KernelCorrection<D>& correction, const WallModel<D>& walls, const Eigen::VectorXd& volume,
-                    double dt, const VecArray<D>& u_star, int first_entry);
-  void solve_sweeps(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                    const KernelCorrection<D>& correction, const WallModel<D>& walls, const Eigen::VectorXd& volume,
-                    double dt, const VecArray<D>& u_star, PressureReport& report);
+  void assemble(const StepContext<D>& step, const VecArray<D>& u_star);
+  void assemble_row(int a, const StepContext<D>& step, const VecArray<D>& u_star, int first_entry);
+  void solve_sweeps(const StepContext<D>& step, const VecArray<D>& u_star, PressureReport& report);
 
   // Kernel-corrected gradient of the solved field (p, or the increment) at fluid particle a.
   // hold_tension: the corrector's form for the full pressure, with tension between mix particles
   // held at zero where the mix has a free surface (tension_free); exact at rest, where p >= 0.
-  Vec<D> solved_gradient(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                         const KernelCorrection<D>& correction, const WallModel<D>& walls,
-                         const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star,
-                         bool hold_tension = false) const;
+  Vec<D> solved_gradient(int a, const StepContext<D>& step, const VecArray<D>& u_star, bool hold_tension = false) const;
 
   // sum_b V_b term(owner of b's value, f_a, f_b) grad_a W_ab over a's neighbours, wall ghosts included.
   template <class PairTerm>
-  Vec<D> gradient_sum(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                      const WallModel<D>& walls, const Eigen::VectorXd& volume, double dt, const VecArray<D>& u_star,
-                      PairTerm term) const;
+  Vec<D> gradient_sum(int a, const StepContext<D>& step, const VecArray<D>& u_star, PairTerm term) const;
   // grad p_a = sum_b V_b (p_a + p_b) grad_a W_ab (Cummins & Rudman 1999; settings.hpp).
-  Vec<D> symmetric_gradient(int a, const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                            const WallModel<D>& walls, const Eigen::VectorXd& volume, double dt,
-                            const VecArray<D>& u_star) const;
+  Vec<D> symmetric_gradient(int a, const StepContext<D>& step, const VecArray<D>& u_star) const;
 
   // Negative pressure is held at zero in the symmetric corrector where the mix has a free surface
   // (a group with a free-surface particle): such a flow cannot pull on itself, and the tension

@@ -41,8 +41,7 @@ void Stepper<D>::prepare() {
 
 template <int D>
 void Stepper<D>::update_rheology() {
-  velocity_gradient(neighbours_, correction_, walls_, volume_, particles_.fluid_count, particles_.velocity,
-                    gradient_);
+  velocity_gradient(context(0.0), particles_.velocity, gradient_);
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < particles_.fluid_count; ++a) particles_.shear_rate[a] = shear_rate(gradient_[a]);
   settings_.rheology.effective_viscosities(particles_.shear_rate, particles_.effective_viscosity);
@@ -59,8 +58,9 @@ void Stepper<D>::initialise_pressure() {
   const VecArray<D> velocity = particles_.velocity;
   u_star_ = particles_.velocity;
   for (int a = 0; a < n; ++a) u_star_.col(a) += dt * body_acceleration(settings_, particles_, a);
-  pressure_.solve(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_, false);
-  pressure_.correct(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_);
+  const StepContext<D> step = context(dt);
+  pressure_.solve(step, u_star_, false);
+  pressure_.correct(step, u_star_);
   particles_.velocity = velocity;
 }
 
@@ -172,17 +172,16 @@ void Stepper<D>::hold_fibres(StepReport& report) {
 template <int D>
 void Stepper<D>::project_and_move(double dt, StepReport& report, bool again) {
   const int n = particles_.fluid_count;
-  report.viscous = again ? viscous_.predict_again(particles_, neighbours_, walls_, dt, u_star_)
-                         : viscous_.predict(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_, gradient_);
+  const StepContext<D> step = context(dt);
+  report.viscous = again ? viscous_.predict_again(step, u_star_, gradient_) : viscous_.predict(step, u_star_, gradient_);
   if (settings_.pressure_steps.carries_pressure && !settings_.pressure_steps.solves_increment) {
     // The PPE projects the velocity without the carried -dt / rho grad p_n, for the whole p_n+1.
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a)
       u_star_.col(a) += dt / particles_.density[a] * particles_.pressure_gradient.col(a);
   }
-  report.pressure = pressure_.solve(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_,
-                                    settings_.incremental_pressure());
-  pressure_.correct(particles_, neighbours_, correction_, walls_, volume_, dt, u_star_);
+  report.pressure = pressure_.solve(step, u_star_, settings_.incremental_pressure());
+  pressure_.correct(step, u_star_);
   if (!inclusion_members_.empty()) make_inclusion_velocities_rigid(particles_, settings_.domain, inclusion_members_);
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {

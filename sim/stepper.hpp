@@ -12,6 +12,7 @@
 #include "sim/pressure.hpp"
 #include "sim/rigid_inclusions.hpp"
 #include "sim/settings.hpp"
+#include "sim/step_context.hpp"
 #include "sim/time_step.hpp"
 #include "sim/viscosity.hpp"
 #include "sim/walls.hpp"
@@ -67,6 +68,8 @@ class Stepper {
   const NeighbourList<D>& neighbours() const { return neighbours_; }
   const Kernel<D>& kernel() const { return kernel_; }
   const Eigen::VectorXd& volume() const { return volume_; }
+  // What this step's operators read (sim/step_context.hpp), with its dt.
+  StepContext<D> context(double dt) { return {particles_, neighbours_, correction_, walls_, volume_, dt}; }
 
  private:
   void prepare();          // neighbours, correction, free surface

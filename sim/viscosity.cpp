@@ -22,11 +22,13 @@ ViscousPredictor<D>::ViscousPredictor(const SimulationSettings<D>& settings)
 }
 
 template <int D>
-void ViscousPredictor<D>::update_pair_viscosities(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours) {
+void ViscousPredictor<D>::update_pair_viscosities(const StepContext<D>& step, const LaggedStrain<D>& strain) {
   if (!pair_mean_) return;  // Newtonian: mu_ab = mu_a
+  const auto& particles = step.particles;
+  const auto& neighbours = step.neighbours;
   const int n = particles.fluid_count;
   pair_viscosity_.resize(n > 0 ? neighbours.end(n - 1) : 0);
-  const PairMeanInput<D> in{particles, neighbours, *strain_velocity_, *strain_gradient_, settings_.rheology};
+  const PairMeanInput<D> in{particles, neighbours, strain.velocity, strain.gradient, settings_.rheology};
   // One call per thread, on its contiguous block of particles (whose pairs are contiguous too).
 #pragma omp parallel
   {
@@ -51,13 +53,12 @@ double ViscousPredictor<D>::pair_coefficient(const ParticleSet<D>& particles, co
 }
 
 template <int D>
-void ViscousPredictor<D>::stress_form_correction(const ParticleSet<D>& particles,
-                                                 const NeighbourList<D>& neighbours,
-                                                 const KernelCorrection<D>& correction,
-                                                 const Eigen::VectorXd& volume) {
+void ViscousPredictor<D>::stress_form_correction(const StepContext<D>& step, const LaggedStrain<D>& strain) {
+  const auto& particles = step.particles;
+  const auto& neighbours = step.neighbours;
   const int n = particles.fluid_count;
-  const auto& u = *strain_velocity_;
-  const auto& g = *strain_gradient_;
+  const auto& u = strain.velocity;
+  const auto& g = strain.gradient;
   const double w = settings_.stress_form_weight;
   stress_.resize(n);
   full_support_.resize(n);
@@ -85,7 +86,7 @@ void ViscousPredictor<D>::stress_form_correction(const ParticleSet<D>& particles
     Vec<D> stress_divergence = Vec<D>::Zero(), morris = Vec<D>::Zero();
     for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
       const int b = neighbours.neighbour(p);
-      stress_divergence += volume[b] * (stress_[b] - stress_[a]) * correction.corrected_gradient(a, p, neighbours);
+      stress_divergence += step.volume[b] * (stress_[b] - stress_[a]) * step.correction.corrected_gradient(a, p, neighbours);
       morris -= pair_coefficient(particles, neighbours, a, p, b) * (u.col(a) - u.col(b));
     }
     stress_correction_.col(a) = w * (stress_divergence / particles.density[a] - morris);
@@ -93,9 +94,11 @@ void ViscousPredictor<D>::stress_form_correction(const ParticleSet<D>& particles
 }
 
 template <int D>
-void ViscousPredictor<D>::explicit_step(const ParticleSet<D>& particles,
-                                        const NeighbourList<D>& neighbours, const WallModel<D>& walls,
-                                        double dt, VecArray<D>& u_star) const {
+void ViscousPredictor<D>::explicit_step(const StepContext<D>& step, VecArray<D>& u_star) const {
+  const auto& particles = step.particles;
+  const auto& neighbours = step.neighbours;
+  const auto& walls = step.walls;
+  const double dt = step.dt;
   const int n = particles.fluid_count;
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
@@ -113,10 +116,11 @@ void ViscousPredictor<D>::explicit_step(const ParticleSet<D>& particles,
 }
 
 template <int D>
-SolveReport ViscousPredictor<D>::implicit_solve(const ParticleSet<D>& particles,
-                                                const NeighbourList<D>& neighbours,
-                                                const WallModel<D>& walls, double dt,
-                                                VecArray<D>& u_star) {
+SolveReport ViscousPredictor<D>::implicit_solve(const StepContext<D>& step, VecArray<D>& u_star) {
+  const auto& particles = step.particles;
+  const auto& neighbours = step.neighbours;
+  const auto& walls = step.walls;
+  const double dt = step.dt;
   const int n = particles.fluid_count;
   const int unknowns = D * n;
   rhs_.resize(unknowns);
@@ -166,20 +170,16 @@ SolveReport ViscousPredictor<D>::implicit_solve(const ParticleSet<D>& particles,
 }
 
 template <int D>
-ViscousReport ViscousPredictor<D>::predict(ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                                           const KernelCorrection<D>& correction,
-                                           const WallModel<D>& walls, const Eigen::VectorXd& volume,
-                                           double dt, VecArray<D>& u_star,
+ViscousReport ViscousPredictor<D>::predict(const StepContext<D>& step, VecArray<D>& u_star,
                                            std::vector<Mat<D>>& gradient) {
   ViscousReport report;
+  auto& particles = step.particles;
   const int n = particles.fluid_count;
   u_star = particles.velocity;
   if (explicit_) {
-    strain_velocity_ = &particles.velocity;
-    strain_gradient_ = &gradient;
-    update_pair_viscosities(particles, neighbours);
-    if (stress_form_) stress_form_correction(particles, neighbours, correction, volume);
-    explicit_step(particles, neighbours, walls, dt, u_star);
+    update_pair_viscosities(step, {particles.velocity, gradient});
+    if (stress_form_) stress_form_correction(step, {particles.velocity, gradient});
+    explicit_step(step, u_star);
     report.picard_sweeps = 1;
     return report;
   }
@@ -187,50 +187,46 @@ ViscousReport ViscousPredictor<D>::predict(ParticleSet<D>& particles, const Neig
   VecArray<D> previous;
   // The pair-strain mean reads the velocity and gradient the viscosity is lagged from: u_n, then
   // u* of the previous sweep (the assembly reads u* before the solve overwrites it).
-  strain_velocity_ = &particles.velocity;
-  strain_gradient_ = &gradient;
+  const VecArray<D>* strain_velocity = &particles.velocity;
   for (int sweep = 0; sweep < settings_.picard_iterations; ++sweep) {
     if (iterate) previous = u_star.leftCols(n);
-    update_pair_viscosities(particles, neighbours);
-    if (stress_form_) stress_form_correction(particles, neighbours, correction, volume);
-    const SolveReport solve = implicit_solve(particles, neighbours, walls, dt, u_star);
+    update_pair_viscosities(step, {*strain_velocity, gradient});
+    if (stress_form_) stress_form_correction(step, {*strain_velocity, gradient});
+    const SolveReport solve = implicit_solve(step, u_star);
     report.iterations += solve.iterations;
     report.residual = solve.residual;
     report.converged = report.converged && solve.converged;
     report.picard_sweeps = sweep + 1;
     if (!iterate || !solve.converged) break;
     // Picard: viscosity from u*, then solve again unless u* has settled.
-    velocity_gradient(neighbours, correction, walls, volume, n, u_star, gradient);
+    velocity_gradient(step, u_star, gradient);
 #pragma omp parallel for schedule(static)
     for (int a = 0; a < n; ++a) particles.shear_rate[a] = shear_rate(gradient[a]);
     settings_.rheology.effective_viscosities(particles.shear_rate, particles.effective_viscosity);
-    strain_velocity_ = &u_star;
+    strain_velocity = &u_star;
     const double scale = std::max(u_star.leftCols(n).norm(), 1e-300);
     if ((u_star.leftCols(n) - previous).norm() / scale < settings_.picard_tolerance) break;
   }
   if (!particles.fibres.empty() && settings_.fibre_steps.solves_step_again) {
-    last_strain_velocity_ = *strain_velocity_;
-    last_strain_gradient_ = *strain_gradient_;
+    last_strain_velocity_ = *strain_velocity;
+    last_strain_gradient_ = gradient;
   }
   return report;
 }
 
 template <int D>
-ViscousReport ViscousPredictor<D>::predict_again(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                                                 const WallModel<D>& walls, double dt, VecArray<D>& u_star) {
+ViscousReport ViscousPredictor<D>::predict_again(const StepContext<D>& step, VecArray<D>& u_star,
+                                                 const std::vector<Mat<D>>& gradient) {
   ViscousReport report;
-  u_star = particles.velocity;
+  u_star = step.particles.velocity;
   if (explicit_) {
-    strain_velocity_ = &particles.velocity;
-    update_pair_viscosities(particles, neighbours);
-    explicit_step(particles, neighbours, walls, dt, u_star);
+    update_pair_viscosities(step, {step.particles.velocity, gradient});
+    explicit_step(step, u_star);
     report.picard_sweeps = 1;
     return report;
   }
-  strain_velocity_ = &last_strain_velocity_;
-  strain_gradient_ = &last_strain_gradient_;
-  update_pair_viscosities(particles, neighbours);
-  const SolveReport solve = implicit_solve(particles, neighbours, walls, dt, u_star);
+  update_pair_viscosities(step, {last_strain_velocity_, last_strain_gradient_});
+  const SolveReport solve = implicit_solve(step, u_star);
   report.iterations = solve.iterations;
   report.residual = solve.residual;
   report.converged = solve.converged;

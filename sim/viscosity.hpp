@@ -31,6 +31,7 @@
 #include "sim/neighbours.hpp"
 #include "sim/pair_mean.hpp"
 #include "sim/settings.hpp"
+#include "sim/step_context.hpp"
 
 namespace fibresph {
 
@@ -41,6 +42,14 @@ struct ViscousReport {
   bool converged = true;
 };
 
+// The velocity and velocity gradient the viscosity is lagged from (u_n, then u* of the previous
+// Picard sweep), which the pair mean and the stress form read.
+template <int D>
+struct LaggedStrain {
+  const VecArray<D>& velocity;
+  const std::vector<Mat<D>>& gradient;
+};
+
 template <int D>
 class ViscousPredictor {
  public:
@@ -48,17 +57,14 @@ class ViscousPredictor {
 
   // Needs particles.effective_viscosity; for a non-Newtonian scene with Picard sweeps it updates it
   // (and gradient, shear_rate) from u*.
-  ViscousReport predict(ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                        const KernelCorrection<D>& correction, const WallModel<D>& walls,
-                        const Eigen::VectorXd& volume, double dt, VecArray<D>& u_star,
-                        std::vector<Mat<D>>& gradient);
+  ViscousReport predict(const StepContext<D>& step, VecArray<D>& u_star, std::vector<Mat<D>>& gradient);
 
   // The same step solved again with other body forces (the penalty constraint's re-solves), with
   // the viscosity where the last predict() left it: one linear solve, no Picard sweeps, so that
   // u* depends linearly and continuously on the forces. Picard sweeps that stop at a tolerance
   // make it jump, and the per-fibre secant on the penalty force then cycled without converging.
-  ViscousReport predict_again(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                              const WallModel<D>& walls, double dt, VecArray<D>& u_star);
+  // `gradient` is the one predict() was given (an explicit step's pair means read it).
+  ViscousReport predict_again(const StepContext<D>& step, VecArray<D>& u_star, const std::vector<Mat<D>>& gradient);
 
   // Whether the steps from now on take the viscous term explicitly (viscosity.scheme = auto
   // decides it per step from eq. 12; time_step.hpp).
@@ -73,25 +79,20 @@ class ViscousPredictor {
   // mu_ab of every pair, in neighbour-list order, by the scene's pair mean from the velocity and
   // gradient the viscosity is lagged from (a wall ghost: mu_a); once per sweep, before the
   // operator is applied or assembled. A Newtonian mix needs none: its mu_ab is mu_a.
-  void update_pair_viscosities(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours);
+  void update_pair_viscosities(const StepContext<D>& step, const LaggedStrain<D>& strain);
   // k_ab of the operator above, for pair p (a, b).
   double pair_coefficient(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours, int a,
                           int p, int b) const;
-  void stress_form_correction(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                              const KernelCorrection<D>& correction, const Eigen::VectorXd& volume);
-  void explicit_step(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                     const WallModel<D>& walls, double dt, VecArray<D>& u_star) const;
-  SolveReport implicit_solve(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
-                             const WallModel<D>& walls, double dt, VecArray<D>& u_star);
+  void stress_form_correction(const StepContext<D>& step, const LaggedStrain<D>& strain);
+  // Both apply the operator with the pair viscosities and the stress-form correction of the sweep.
+  void explicit_step(const StepContext<D>& step, VecArray<D>& u_star) const;
+  SolveReport implicit_solve(const StepContext<D>& step, VecArray<D>& u_star);
 
   const SimulationSettings<D>& settings_;
   bool explicit_;
   std::unique_ptr<PairMean<D>> pair_mean_;  // none for a Newtonian mix
   std::vector<double> pair_viscosity_;      // mu_ab per pair (update_pair_viscosities)
-  // Velocity and gradient read by the pair-strain mean during one assembly.
-  const VecArray<D>* strain_velocity_ = nullptr;
-  const std::vector<Mat<D>>* strain_gradient_ = nullptr;
-  // What the last predict() left them at, for predict_again().
+  // The strain the last implicit predict() lagged its viscosity from, for predict_again().
   VecArray<D> last_strain_velocity_;
   std::vector<Mat<D>> last_strain_gradient_;
   bool stress_form_;

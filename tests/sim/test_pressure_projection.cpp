@@ -66,10 +66,11 @@ Errors project_a_gradient_field(int across, const std::string& gradient) {
   const WallModel<2> model(q, walls, r0);
   PressureProjection<2> projection(settings);
   projection.use_symmetric_gradient(gradient == "symmetric");
-  const PressureReport report = projection.solve(q, neighbours, correction, model, volume, dt, u_star, false);
+  const StepContext<2> step{q, neighbours, correction, model, volume, dt};
+  const PressureReport report = projection.solve(step, u_star, false);
   EXPECT_TRUE(report.converged);
   EXPECT_EQ(report.unknowns, (across - 2) * (across - 2));
-  projection.correct(q, neighbours, correction, model, volume, dt, u_star);
+  projection.correct(step, u_star);
   Errors e;
   double largest = 0.0;
   for (int a = 0; a < q.fluid_count; ++a) {
@@ -141,8 +142,9 @@ TEST(PressureProjection, ALayerOnAFloorGetsTheHydrostaticPressureAndStaysAtRest)
   const WallModel<2> model(q, walls, r0);
   PressureProjection<2> projection(settings);
   projection.use_symmetric_gradient(false);
-  ASSERT_TRUE(projection.solve(q, neighbours, correction, model, volume, dt, u_star, false).converged);
-  projection.correct(q, neighbours, correction, model, volume, dt, u_star);
+  const StepContext<2> step{q, neighbours, correction, model, volume, dt};
+  ASSERT_TRUE(projection.solve(step, u_star, false).converged);
+  projection.correct(step, u_star);
   double pressure_error = 0.0, speed = 0.0;
   for (int a = 0; a < q.fluid_count; ++a) {
     pressure_error = std::max(pressure_error, std::abs(q.pressure[a] - rho * g * (top - q.position(1, a))));

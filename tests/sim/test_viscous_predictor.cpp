@@ -57,8 +57,9 @@ struct Block {
     const WallModel<2> model(q, walls, r0);
     ViscousPredictor<2> viscous(settings);
     VecArray<2> u_star;
-    velocity_gradient(neighbours, correction, model, volume, q.fluid_count, q.velocity, gradient);
-    viscous.predict(q, neighbours, correction, model, volume, dt, u_star, gradient);
+    const StepContext<2> step{q, neighbours, correction, model, volume, dt};
+    velocity_gradient(step, q.velocity, gradient);
+    viscous.predict(step, u_star, gradient);
     return u_star;
   }
   bool interior(int a) const {  // two supports from the block's edges
