@@ -350,6 +350,8 @@ std::vector<KeySpec> pressure_keys() {
       positive("pressure.laplacian_tolerance", 1e-6, "-", "Relative pressure change that ends the sweeps."),
       number("pressure.free_surface_threshold", 0.0, "-",
              "Free surface where div r is below this; 0 = 1.5 (2D) / 2.4 (3D) (Lind et al. 2012).", 0.0, 3.0),
+      number("pressure.free_surface_hysteresis", 0.05, "-",
+             "A free-surface particle stays one until div r exceeds the threshold by this much (an interior one becomes one below the threshold): at rest, a particle whose div r sits at the threshold would otherwise flip between p = 0 and an unknown from step to step, and each flip kicks the mix around it at about g dt (docs/validation.md, \"Arrest and volume\"). 0 = the plain threshold.", 0.0, 1.0),
       boolean("pressure.hold_enclosed_voids", false,
               "A pocket of air enclosed by the mix keeps the pressure of the mix around it: only free-surface particles whose empty side is connected to the outside get p = 0 (sim/enclosed_voids.hpp; frames mark the others free_surface = 2). Off, every pocket is at p = 0 and the mix around it flows in under its head, as the paper has it. In a splashing pour a pocket that bursts drops from the impact's pressure to 0 in one step and throws mix out (docs/validation.md), so the arrest scheme leaves this off.")
   };

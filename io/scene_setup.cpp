@@ -67,6 +67,7 @@ void read_pressure_and_shifting(const json& s, SimulationSettings<D>& c) {
   c.laplacian_sweeps = p["laplacian_sweeps"];
   c.laplacian_tolerance = p["laplacian_tolerance"];
   c.free_surface_threshold = p["free_surface_threshold"];
+  c.free_surface_hysteresis = p["free_surface_hysteresis"];
   c.hold_enclosed_voids = p["hold_enclosed_voids"];
 
   c.shifting = s["shifting"]["enabled"];

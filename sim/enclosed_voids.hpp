@@ -30,13 +30,11 @@
 #include <vector>
 
 #include "sim/domain.hpp"
+#include "sim/free_surface.hpp"
 #include "sim/neighbours.hpp"
 #include "sim/particles.hpp"
 
 namespace fibresph {
-
-// Values of ParticleSet::free_surface.
-constexpr std::uint8_t interior_particle = 0, open_surface = 1, enclosed_surface = 2;
 
 template <int D>
 class EnclosedVoids {

@@ -111,6 +111,7 @@ struct SimulationSettings {
   // is spilled (taken out and counted, with its fibre) rather than the sign of an unstable step.
   bool outflow_spills = false;
   double free_surface_threshold = 0.0;  // div r below this marks a free-surface particle; 0 = 1.5 (2D) / 2.4 (3D)
+  double free_surface_hysteresis = 0.0;  // a free-surface particle stays one while div r < threshold + this
   bool hold_enclosed_voids = false;     // p = 0 only where the empty side is open (sim/enclosed_voids.hpp)
 
   bool shifting = true;  // without it a sheared ISPH lattice clusters and blows up (docs/validation.md)

@@ -4,6 +4,7 @@
 
 #include "sim/body_force.hpp"
 #include "sim/fibre_wall_contact.hpp"
+#include "sim/free_surface.hpp"
 #include "sim/rigid_inclusions.hpp"
 #include "sim/shifting.hpp"
 #include "sim/wall_clearance.hpp"
@@ -29,14 +30,14 @@ template <int D>
 void Stepper<D>::prepare() {
   neighbours_.build(particles_, settings_.domain, kernel_);
   correction_.compute(neighbours_, volume_, settings_.gradient_correction);
-  const double threshold = settings_.surface_threshold();
-  int surface = 0;
-  for (int a = 0; a < particles_.fluid_count; ++a)
-    particles_.free_surface[a] = correction_.position_divergence[a] < threshold ? open_surface : interior_particle;
+  free_surface_count_ = mark_free_surface(correction_.position_divergence, particles_.fluid_count, settings_.surface_threshold(),
+                                          settings_.free_surface_hysteresis, particles_.free_surface);
   particles_.surface_pressure.setZero(particles_.fluid_count);
-  if (settings_.hold_enclosed_voids) enclosed_voids_.classify(particles_, neighbours_, settings_.domain, settings_.r0);
-  for (int a = 0; a < particles_.fluid_count; ++a) surface += particles_.free_surface[a] == open_surface;
-  free_surface_count_ = surface;
+  if (settings_.hold_enclosed_voids) {
+    enclosed_voids_.classify(particles_, neighbours_, settings_.domain, settings_.r0);
+    free_surface_count_ = static_cast<int>(
+        std::count(particles_.free_surface.begin(), particles_.free_surface.begin() + particles_.fluid_count, open_surface));
+  }
 }
 
 template <int D>
