@@ -11,8 +11,7 @@ namespace fibresph {
 template <int D>
 PressureProjection<D>::PressureProjection(const SimulationSettings<D>& settings)
     : settings_(settings),
-      eps2_(0.01 * settings.h() * settings.h()),
-      normalisation_(laplacian_normalisation(Kernel<D>(settings.kernel, settings.h()), settings.r0, eps2_)),
+      laplacian_(Kernel<D>(settings.kernel, settings.h()), settings.r0),
       solver_(make_linear_solver(settings.pressure_solver)),
       volume_correction_(Kernel<D>(settings.kernel, settings.h()), settings.r0, settings.volume_relaxation),
       symmetric_(settings.symmetric_pressure_gradient()) {}
@@ -171,8 +170,7 @@ void PressureProjection<D>::assemble_row(int a, const StepContext<D>& step, cons
   Vec<D> truncation = Vec<D>::Zero();
   for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
     const int b = neighbours.neighbour(p);
-    const double r2 = neighbours.distance(p) * neighbours.distance(p);
-    const double c = normalisation_ * volume[a] * 2.0 * volume[b] * (-neighbours.f(p)) * r2 / (r2 + eps2_);
+    const double c = volume[a] * volume[b] * laplacian_.weight(neighbours, p);
     if (b < n) diagonal += c;
     if (dirichlet[a]) continue;
     truncation += c * neighbours.r(p);

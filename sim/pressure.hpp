@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "sim/kinematics.hpp"
+#include "sim/laplacian_stencil.hpp"
 #include "sim/linear_solver.hpp"
 #include "sim/neighbours.hpp"
 #include "sim/settings.hpp"
@@ -87,8 +88,7 @@ class PressureProjection {
   std::vector<char> open_;
 
   const SimulationSettings<D>& settings_;
-  double eps2_;
-  double normalisation_;  // laplacian_normalisation() of the kernel
+  LaplacianStencil<D> laplacian_;
   std::unique_ptr<LinearSolver> solver_;
   VolumeCorrection<D> volume_correction_;
   bool increment_ = false;

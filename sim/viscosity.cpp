@@ -11,8 +11,7 @@ template <int D>
 ViscousPredictor<D>::ViscousPredictor(const SimulationSettings<D>& settings)
     : settings_(settings), explicit_(settings.viscosity_scheme == ViscosityScheme::explicit_),
       stress_form_(settings.stress_form_weight > 0.0 && !settings.rheology.is_newtonian()),
-      eps2_(0.01 * settings.h() * settings.h()),
-      normalisation_(laplacian_normalisation(Kernel<D>(settings.kernel, settings.h()), settings.r0, eps2_)) {
+      laplacian_(Kernel<D>(settings.kernel, settings.h()), settings.r0) {
   if (!settings.rheology.is_newtonian()) pair_mean_ = make_pair_mean<D>(settings.pair_mean);
   if (settings.viscosity_scheme != ViscosityScheme::explicit_) {
     LinearSolverSettings solver = settings.viscosity_solver;
@@ -47,9 +46,7 @@ template <int D>
 double ViscousPredictor<D>::pair_coefficient(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours, int a,
                                              int p, int b) const {
   const double mu_ab = pair_mean_ ? pair_viscosity_[p] : particles.effective_viscosity[a];
-  const double r2 = neighbours.distance(p) * neighbours.distance(p);
-  return normalisation_ * particles.mass[b] * 2.0 * mu_ab * (-neighbours.f(p)) * r2 /
-         (particles.density[a] * particles.density[b] * (r2 + eps2_));
+  return particles.mass[b] * mu_ab / (particles.density[a] * particles.density[b]) * laplacian_.weight(neighbours, p);
 }
 
 template <int D>

@@ -2,7 +2,8 @@
 // The viscous predictor, paper eq. 5: u* = u_n + dt (g + div(tau) / rho), with the Morris et al.
 // (1997) operator
 //   [div(mu grad u) / rho]_a = - sum_b k_ab (u_a - u_b),
-//   k_ab = m_b 2 mu_ab (-r_ab . grad_a W_ab) / (rho_a rho_b (r_ab^2 + 0.01 h^2)),
+//   k_ab = m_b mu_ab w_ab / (rho_a rho_b),  w_ab the Laplacian stencil the PPE shares
+//   (sim/laplacian_stencil.hpp: 2 (-r_ab . grad_a W_ab) / (r_ab^2 + 0.01 h^2), normalised),
 // mu_ab from the two particles by the scene's pair mean (sim/pair_mean.hpp; default pair_strain, mu
 // of the pair's own strain).
 //  - explicit: the paper's scheme, stable for dt <= alpha2 r0^2 rho / mu (eq. 12);
@@ -27,6 +28,7 @@
 
 #include "sim/body_force.hpp"
 #include "sim/kinematics.hpp"
+#include "sim/laplacian_stencil.hpp"
 #include "sim/linear_solver.hpp"
 #include "sim/neighbours.hpp"
 #include "sim/pair_mean.hpp"
@@ -99,8 +101,7 @@ class ViscousPredictor {
   std::vector<Mat<D>> stress_;     // tau_a at the sweep's velocity (fluid particles)
   std::vector<std::uint8_t> full_support_;  // no wall or free-surface particle among a's neighbours
   VecArray<D> stress_correction_;  // w (stress form - Morris) as an acceleration, zero off the interior
-  double eps2_;
-  double normalisation_;  // laplacian_normalisation() of the kernel
+  LaplacianStencil<D> laplacian_;
   std::unique_ptr<LinearSolver> solver_;
   std::vector<Eigen::Triplet<double>> triplets_;
   SparseMatrix matrix_;
