@@ -20,6 +20,7 @@
 #include "postproc/run_description.hpp"
 #include "postproc/run_postprocess.hpp"
 #include "sim/simulation.hpp"
+#include "sim/yield_formulation.hpp"
 
 namespace fibresph::app {
 
@@ -362,7 +363,8 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
                      " s (step " + std::to_string(start.state.step) + ")");
   progress.message(start_line(scene, settings, start.particles));
   const auto extra = extra_metrics(start.setup);
-  const io::MetricsParts parts{!start.particles.fibres.empty(), !start.particles.inclusions.empty()};
+  const io::MetricsParts parts{!start.particles.fibres.empty(), !start.particles.inclusions.empty(),
+                               find_yield_formulation(settings.yield_formulation)->exact};
   Simulation<D> simulation(settings, std::move(start.particles));
   if (resume) simulation.restore(start.state);
   const auto description = postproc::describe_run(scene, dir);

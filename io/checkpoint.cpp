@@ -206,7 +206,7 @@ Checkpoint<D> read_checkpoint(const fs::path& path) {
       [&](const FieldInfo& field, auto& array) {
         if (field.scratch) return;
         using Array = std::decay_t<decltype(array)>;
-        if constexpr (is_eigen<Array>) r.get_matrix(array, Array::ColsAtCompileTime == 1 ? rows_of(field.extent) : D);
+        if constexpr (is_eigen<Array>) r.get_matrix(array, Array::ColsAtCompileTime == 1 ? rows_of(field.extent) : static_cast<std::int64_t>(Array::RowsAtCompileTime));
         else r.get_vector(array);
       },
       p);

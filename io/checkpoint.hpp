@@ -19,7 +19,7 @@ class CheckpointError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-constexpr unsigned checkpoint_format_version = 4;  // 4: rigid inclusions
+constexpr unsigned checkpoint_format_version = 5;  // 4: rigid inclusions; 5: the yield stress multiplier
 
 template <int D>
 struct Checkpoint {

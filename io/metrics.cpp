@@ -19,7 +19,7 @@ namespace {
 // fibre columns are there only for a run with fibres, the inclusion column only for one with
 // inclusions, and both come after the extra columns (the order of the files written before they
 // moved here, which a resumed run appends to).
-enum class Part { every_run, fibres, inclusions };
+enum class Part { every_run, fibres, inclusions, exact_yield };
 
 struct Column {
   const char* name;
@@ -29,7 +29,8 @@ struct Column {
 };
 
 bool wanted(Part part, MetricsParts parts) {
-  return part == Part::every_run || (part == Part::fibres && parts.fibres) || (part == Part::inclusions && parts.inclusions);
+  return part == Part::every_run || (part == Part::fibres && parts.fibres) || (part == Part::inclusions && parts.inclusions) ||
+         (part == Part::exact_yield && parts.exact_yield);
 }
 
 const Column column_table[] = {
@@ -50,6 +51,8 @@ const Column column_table[] = {
     {"fibre_extra_solves", "%.8g", [](const StepRecord& r) { return static_cast<double>(r.fibre_solves); }, Part::fibres},
     {"fibre_wall_contacts", "%.8g", [](const StepRecord& r) { return static_cast<double>(r.fibre_wall_contacts); }, Part::fibres},
     {"inclusion_speed", "%.6e", [](const StepRecord& r) { return r.inclusion_speed; }, Part::inclusions},
+    {"yield_iterations", "%.0f", [](const StepRecord& r) { return static_cast<double>(r.yield_iterations); }, Part::exact_yield},
+    {"yield_residual", "%.3e", [](const StepRecord& r) { return r.yield_residual; }, Part::exact_yield},
 };
 
 }  // namespace

@@ -13,12 +13,13 @@ namespace fibresph::io {
 struct MetricsParts {
   bool fibres = false;      // the fibres' constraint error, extra solves and wall contacts
   bool inclusions = false;  // the rigid inclusions' largest speed
+  bool exact_yield = false; // an exact-yield formulation's iterations and residual (viscosity.yield)
 };
 
 class MetricsWriter {
  public:
   // The simulation's columns, then extra_columns (a casting's fill: write() takes one value for
-  // each), then the fibres' columns and the inclusions' column (those of `parts`).
+  // each), then the fibres' columns, the inclusions' column and the exact yield's (those of `parts`).
   // `append`: go on after the rows already there (a resumed run) instead of starting afresh.
   explicit MetricsWriter(const std::filesystem::path& path, MetricsParts parts = {},
                          std::vector<std::string> extra_columns = {}, bool append = false);

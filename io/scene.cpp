@@ -528,6 +528,17 @@ void check_material(const std::string& source, const json& s) {
                                          show(m[p.name]) + ": that law has no " + p.name + " (" + show(*p.neutral_value) +
                                          " would be the same law); choose a law that takes it");
   }
+  if (s["viscosity"]["yield"] == "augmented_lagrangian") {
+    const Rheology rheology = detail::rheology(m);
+    const bool linear = law == "bingham" || (law == "herschel_bulkley" && m["n"].get<double>() == 1.0);
+    if (!linear || rheology.yield_stress() <= 0.0)
+      fail(source, "viscosity.yield",
+           "value \"augmented_lagrangian\" needs a Bingham mix with a yield stress (material.model bingham, or herschel_bulkley "
+           "with n = 1, and material.tau0 > 0); the mix is law " + law + " with tau0 = " + show(m["tau0"]));
+    if (s["viscosity"]["scheme"] == "explicit")
+      fail(source, "viscosity.scheme", "value \"explicit\" cannot take viscosity.yield = \"augmented_lagrangian\", whose velocity "
+                                       "step is the implicit system; use \"implicit\" or \"auto\"");
+  }
   if (s["viscosity"]["scheme"] != "explicit") return;
   const double r0 = s["resolution"]["r0"], mu = detail::rheology(m).max_viscosity();
   const double dt = s["time"]["alpha2"].get<double>() * r0 * r0 * m["density"].get<double>() / mu;

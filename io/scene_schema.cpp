@@ -8,6 +8,7 @@
 #include "sim/fibre_constraint.hpp"
 #include "sim/pair_mean.hpp"
 #include "sim/pressure_scheme.hpp"
+#include "sim/yield_formulation.hpp"
 #include "sim/wall_condition.hpp"
 #include "sim/rheology_law.hpp"
 
@@ -167,6 +168,16 @@ KeySpec pair_mean_key() {
   return choice("viscosity.pair_mean", names.front(), names, doc);
 }
 
+// viscosity.yield from the registry of yield formulations (sim/yield_formulation.hpp).
+KeySpec yield_formulation_key() {
+  std::string doc = "How the yield stress enters the viscous step:";
+  const auto& formulations = yield_formulations();
+  for (std::size_t k = 0; k < formulations.size(); ++k)
+    doc += std::string(k ? ";" : "") + " " + formulations[k].name + ", " + formulations[k].doc;
+  const auto names = yield_formulation_names();
+  return choice("viscosity.yield", names.front(), names, doc + ".");
+}
+
 // A KeySpec that must be given.
 KeySpec required(KeySpec key) {
   key.required = true;
@@ -324,7 +335,17 @@ std::vector<KeySpec> viscosity_keys() {
              "Non-Newtonian scenes: weight w of the stress form div(mu (grad u + grad u^T)) of the viscous term, blended with Morris's operator "
              "((1 - w) Morris + w stress form) on particles whose neighbours' supports hold no wall or free-surface particle, through a deferred correction "
              "inside the Picard sweeps; it puts a yield surface where the exact one is (docs/validation.md). 0 = Morris's operator alone; "
-             "w = 1 would leave the stress form's odd-even velocity mode undamped.", 0.0, 0.95)
+             "w = 1 would leave the stress form's odd-even velocity mode undamped.", 0.0, 0.95),
+      yield_formulation_key(),
+      positive("viscosity.yield_penalty", 100.0, "-",
+               "augmented_lagrangian: its penalty r in units of rho r0^2 / dt; it sets how fast the iterations converge, not where to."),
+      integer("viscosity.yield_iterations", 200, 1, 100000, "augmented_lagrangian: most iterations per step."),
+      positive("viscosity.yield_tolerance", 1e-3, "1/s",
+               "augmented_lagrangian: the iterations end once the strain rate differs from its yield-limited value, the velocity "
+               "from the last iterate's over r0, and the divergence from 0, by less than this plus viscosity.yield_relative_tolerance "
+               "times the step's largest strain rate, everywhere (at rest a plug creeps at most at about this times its size)."),
+      positive("viscosity.yield_relative_tolerance", 1e-3, "-",
+               "augmented_lagrangian: the part of the iterations' tolerance relative to the step's largest strain rate (flowing mix).")
   };
 }
 

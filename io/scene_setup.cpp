@@ -51,6 +51,11 @@ void read_material_and_viscosity(const json& s, SimulationSettings<D>& c) {
   c.picard_tolerance = v["picard_tolerance"];
   c.pair_mean = v["pair_mean"].get<std::string>();
   c.stress_form_weight = v["stress_form_weight"];
+  c.yield_formulation = v["yield"].get<std::string>();
+  c.yield_penalty = v["yield_penalty"];
+  c.yield_iterations = v["yield_iterations"];
+  c.yield_tolerance = v["yield_tolerance"];
+  c.yield_relative_tolerance = v["yield_relative_tolerance"];
 }
 
 template <int D>

@@ -2,6 +2,7 @@
 add_library(fibresph_sim STATIC
   particles.cpp kernel.cpp neighbours.cpp rheology.cpp rheology_laws.cpp settings.cpp
   rheology/newtonian.cpp rheology/bingham.cpp rheology/herschel_bulkley.cpp rheology/casson.cpp
+  strain_operator.cpp yield_formulations.cpp yield_formulation/regularised.cpp yield_formulation/augmented_lagrangian.cpp
   pair_means.cpp pair_mean/pair_strain.cpp pair_mean/particle_means.cpp pair_mean/midpoint.cpp
   pressure_schemes.cpp pressure_scheme/plain.cpp pressure_scheme/carried.cpp pressure_scheme/incremental.cpp
   wall_conditions.cpp wall_condition/no_slip.cpp wall_condition/free_slip.cpp wall_condition/navier_slip.cpp wall_condition/friction.cpp

@@ -49,6 +49,9 @@ struct ParticleSet {
   std::vector<std::uint8_t> free_surface;  // 0 interior, 1 open surface, 2 enclosed pocket (sim/enclosed_voids)
   Eigen::VectorXd surface_pressure;       // a free-surface particle's Dirichlet value (0 on the open surface)
   VecArray<D> pressure_gradient;  // grad p of the last projection, carried by the incremental scheme
+  // The yield part of the stress, an exact-yield formulation's multiplier (sim/yield_formulation.hpp;
+  // empty otherwise), warm-starting the next step.
+  std::vector<Mat<D>> yield_stress;
 
   // Boundary particles only (indexed by particle index - fluid_count).
   VecArray<D> wall_normal;      // unit normal of the wall surface, pointing into the fluid
@@ -124,6 +127,7 @@ void for_each_field(Visit&& visit, Sets&... sets) {
   visit(FieldInfo{"free_surface", E::fluid, true, false, true}, sets.free_surface...);
   visit(FieldInfo{"surface_pressure", E::fluid, false, true, false}, sets.surface_pressure...);
   visit(FieldInfo{"pressure_gradient", E::fluid, true, false, false}, sets.pressure_gradient...);
+  visit(FieldInfo{"yield_stress", E::fluid, true, false, false}, sets.yield_stress...);
   visit(FieldInfo{"wall_normal", E::boundary, false, false, false}, sets.wall_normal...);
   visit(FieldInfo{"wall_depth", E::boundary, false, false, false}, sets.wall_depth...);
   visit(FieldInfo{"wall_index", E::boundary, false, false, false}, sets.wall_index...);

@@ -86,6 +86,15 @@ struct SimulationSettings {
   // Weight w of the stress (mixed) form of the viscous term, blended into Morris's operator by a
   // deferred correction inside the Picard sweeps (viscosity.hpp); 0 = Morris's operator alone.
   double stress_form_weight = 0.8;
+  // How the yield stress enters the step (sim/yield_formulation.hpp): "regularised" (the law's
+  // viscosity) or an exact-yield formulation, with its penalty (in units of rho r0^2 / dt), its
+  // most iterations per step and the strain-rate residual that ends them: absolute [1/s] plus
+  // relative to the step's largest strain rate.
+  std::string yield_formulation = "regularised";
+  double yield_penalty = 100.0;
+  int yield_iterations = 200;
+  double yield_tolerance = 1e-3;
+  double yield_relative_tolerance = 1e-3;
 
   LinearSolverSettings pressure_solver{"cg_ichol", 1e-8, 2000};
   std::string pressure_scheme = "plain";  // a registered scheme (sim/pressure_scheme.hpp)

@@ -106,6 +106,8 @@ void Simulation<D>::fill_record(const StepReport& report) {
   record_.ppe_residual = report.pressure.residual;
   record_.volume_drift = report.pressure.volume_drift;
   record_.viscous_iterations = report.viscous.iterations;
+  record_.yield_iterations = report.viscous.yield_iterations;
+  record_.yield_residual = report.viscous.yield_residual;
   record_.free_surface_count = report.free_surface_count;
   record_.fibre_length_error = report.fibre_length_error;
   record_.fibre_solves = report.fibre_solves;

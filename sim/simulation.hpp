@@ -20,6 +20,8 @@ struct StepRecord {
   int ppe_iterations = 0;
   double ppe_residual = 0.0;
   int viscous_iterations = 0;
+  int yield_iterations = 0;    // an exact-yield formulation's iterations (sim/yield_formulation.hpp)
+  double yield_residual = 0.0; // and its last residual [1/s]
   int free_surface_count = 0;
   double fibre_length_error = 0.0;  // largest |L - L0| / L0 after the step
   int fibre_solves = 0;             // extra solves of the step for the penalty constraint

@@ -13,7 +13,12 @@ ViscousPredictor<D>::ViscousPredictor(const SimulationSettings<D>& settings)
       stress_form_(settings.stress_form_weight > 0.0 && !settings.rheology.is_newtonian()),
       laplacian_(Kernel<D>(settings.kernel, settings.h()), settings.r0) {
   if (!settings.rheology.is_newtonian()) pair_mean_ = make_pair_mean<D>(settings.pair_mean);
-  if (settings.viscosity_scheme != ViscosityScheme::explicit_) {
+  exact_yield_ = make_exact_yield<D>(settings);
+  if (exact_yield_) {
+    explicit_ = false;
+    stress_form_ = false;  // the formulation carries the yield stress itself
+  }
+  if (settings.viscosity_scheme != ViscosityScheme::explicit_ || exact_yield_) {
     LinearSolverSettings solver = settings.viscosity_solver;
     solver.unknowns_per_particle = D;
     solver_ = make_linear_solver(solver);
@@ -45,7 +50,9 @@ void ViscousPredictor<D>::update_pair_viscosities(const StepContext<D>& step, co
 template <int D>
 double ViscousPredictor<D>::pair_coefficient(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours, int a,
                                              int p, int b) const {
-  const double mu_ab = pair_mean_ ? pair_viscosity_[p] : particles.effective_viscosity[a];
+  const double mu_ab = constant_viscosity_ > 0.0 ? constant_viscosity_
+                       : pair_mean_            ? pair_viscosity_[p]
+                                               : particles.effective_viscosity[a];
   return particles.mass[b] * mu_ab / (particles.density[a] * particles.density[b]) * laplacian_.weight(neighbours, p);
 }
 
@@ -113,7 +120,7 @@ void ViscousPredictor<D>::explicit_step(const StepContext<D>& step, VecArray<D>&
 }
 
 template <int D>
-SolveReport ViscousPredictor<D>::implicit_solve(const StepContext<D>& step, VecArray<D>& u_star) {
+void ViscousPredictor<D>::assemble(const StepContext<D>& step) {
   const auto& particles = step.particles;
   const auto& neighbours = step.neighbours;
   const auto& walls = step.walls;
@@ -157,6 +164,14 @@ SolveReport ViscousPredictor<D>::implicit_solve(const StepContext<D>& step, VecA
   }
   matrix_.resize(unknowns, unknowns);
   matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+}
+
+template <int D>
+SolveReport ViscousPredictor<D>::implicit_solve(const StepContext<D>& step, VecArray<D>& u_star) {
+  const auto& particles = step.particles;
+  const int n = particles.fluid_count;
+  const int unknowns = D * n;
+  assemble(step);
   solution_ = Eigen::Map<const Eigen::VectorXd>(particles.velocity.data(), unknowns);
   SolveReport report;
   // The unknowns are the fluid particles' velocities in particle order, the same every sweep and
@@ -167,8 +182,32 @@ SolveReport ViscousPredictor<D>::implicit_solve(const StepContext<D>& step, VecA
 }
 
 template <int D>
+ViscousSolve<D> ViscousPredictor<D>::lend_solve(const StepContext<D>& step) {
+  ViscousSolve<D> lent;
+  lent.prepare = [this, &step](double mu, const SparseMatrix& extra) {
+    constant_viscosity_ = mu;
+    assemble(step);
+    constant_viscosity_ = 0.0;
+    matrix_ += extra;
+    solution_ = Eigen::Map<const Eigen::VectorXd>(step.particles.velocity.data(), D * step.fluid_count());
+    // A fresh factorisation: the extra part changes the matrix far more than a step does.
+    return factorised_ = solver_->compute(matrix_);
+  };
+  lent.solve = [this, &step](const Eigen::VectorXd& extra_rhs, VecArray<D>& u) {
+    const int n = step.fluid_count();
+    yield_rhs_ = rhs_ + extra_rhs;
+    SolveReport report;
+    if (factorised_) report = solver_->solve(yield_rhs_, solution_);
+    u.leftCols(n) = Eigen::Map<const VecArray<D>>(solution_.data(), D, n);
+    return report;
+  };
+  return lent;
+}
+
+template <int D>
 ViscousReport ViscousPredictor<D>::predict(const StepContext<D>& step, VecArray<D>& u_star,
                                            std::vector<Mat<D>>& gradient) {
+  if (exact_yield_) return exact_yield_->predict(step, lend_solve(step), u_star, gradient);
   ViscousReport report;
   auto& particles = step.particles;
   const int n = particles.fluid_count;
@@ -214,6 +253,10 @@ ViscousReport ViscousPredictor<D>::predict(const StepContext<D>& step, VecArray<
 template <int D>
 ViscousReport ViscousPredictor<D>::predict_again(const StepContext<D>& step, VecArray<D>& u_star,
                                                  const std::vector<Mat<D>>& gradient) {
+  if (exact_yield_) {  // the same step again with the repeat's forces (no linearisation to keep)
+    std::vector<Mat<D>> scratch = gradient;
+    return exact_yield_->predict(step, lend_solve(step), u_star, scratch);
+  }
   ViscousReport report;
   u_star = step.particles.velocity;
   if (explicit_) {

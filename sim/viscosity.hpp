@@ -34,15 +34,9 @@
 #include "sim/pair_mean.hpp"
 #include "sim/settings.hpp"
 #include "sim/step_context.hpp"
+#include "sim/yield_formulation.hpp"
 
 namespace fibresph {
-
-struct ViscousReport {
-  int iterations = 0;  // linear-solver iterations summed over Picard sweeps
-  int picard_sweeps = 0;
-  double residual = 0.0;
-  bool converged = true;
-};
 
 // The velocity and velocity gradient the viscosity is lagged from (u_n, then u* of the previous
 // Picard sweep), which the pair mean and the stress form read.
@@ -75,7 +69,7 @@ class ViscousPredictor {
   // Whether the steps from now on take the viscous term explicitly (viscosity.scheme = auto
   // decides it per step from eq. 12; time_step.hpp).
   void use_explicit(bool explicit_step) {
-    explicit_ = explicit_step && settings_.viscosity_scheme != ViscosityScheme::implicit;
+    explicit_ = explicit_step && settings_.viscosity_scheme != ViscosityScheme::implicit && !exact_yield_;
   }
 
  private:
@@ -93,8 +87,14 @@ class ViscousPredictor {
   // Both apply the operator with the pair viscosities and the stress-form correction of the sweep.
   void explicit_step(const StepContext<D>& step, VecArray<D>& u_star) const;
   SolveReport implicit_solve(const StepContext<D>& step, VecArray<D>& u_star);
+  // The implicit system's matrix and right-hand side (without an exact-yield force), into matrix_ and rhs_.
+  void assemble(const StepContext<D>& step);
+  // What an exact-yield formulation borrows: this system at a constant viscosity (ViscousSolve).
+  ViscousSolve<D> lend_solve(const StepContext<D>& step);
 
   const SimulationSettings<D>& settings_;
+  std::unique_ptr<ExactYield<D>> exact_yield_;  // none for the regularised law
+  double constant_viscosity_ = 0.0;              // > 0: every pair's mu_ab (an exact-yield step)
   bool explicit_;
   std::unique_ptr<PairMean<D>> pair_mean_;  // none for a Newtonian mix
   std::vector<double> pair_viscosity_;      // mu_ab per pair (update_pair_viscosities)
@@ -110,7 +110,8 @@ class ViscousPredictor {
   std::unique_ptr<LinearSolver> solver_;
   std::vector<Eigen::Triplet<double>> triplets_;
   SparseMatrix matrix_;
-  Eigen::VectorXd rhs_, solution_;
+  Eigen::VectorXd rhs_, solution_, yield_rhs_;
+  bool factorised_ = false;  // the lent system's factorisation succeeded
 };
 
 }  // namespace fibresph

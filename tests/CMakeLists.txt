@@ -51,7 +51,7 @@ set(long_validation "PaperScheme/HardCases.*" "Casting/HardCases.*/fibres_at_10_
                     "PenaltyConstraint.HoldsEveryFibreThroughTheCoarseCutOutCasting"
                     "Regularisation/StiffBlock.StaysAtRest/m1e7" "Slump.StopsOnTheLubricationDeposit")
 
-fibresph_test(test_sim SOURCES sim/test_linear_solver.cpp sim/test_kernel.cpp sim/test_neighbours.cpp sim/test_rheology.cpp sim/test_rest_criterion.cpp sim/test_fibres.cpp sim/test_wall_clearance.cpp sim/test_time_step.cpp sim/test_enclosed_voids.cpp sim/test_particles.cpp sim/test_kernel_correction.cpp sim/test_walls.cpp sim/test_pair_mean.cpp sim/test_viscous_predictor.cpp sim/test_pressure_projection.cpp sim/test_rigid_inclusions.cpp sim/test_free_surface.cpp sim/test_laplacian_stencil.cpp LIBS fibresph_sim)
+fibresph_test(test_sim SOURCES sim/test_linear_solver.cpp sim/test_kernel.cpp sim/test_neighbours.cpp sim/test_rheology.cpp sim/test_rest_criterion.cpp sim/test_fibres.cpp sim/test_wall_clearance.cpp sim/test_time_step.cpp sim/test_enclosed_voids.cpp sim/test_particles.cpp sim/test_kernel_correction.cpp sim/test_walls.cpp sim/test_pair_mean.cpp sim/test_viscous_predictor.cpp sim/test_strain_operator.cpp sim/test_pressure_projection.cpp sim/test_rigid_inclusions.cpp sim/test_free_surface.cpp sim/test_laplacian_stencil.cpp LIBS fibresph_sim)
 fibresph_test(test_geometry SOURCES geometry/test_solid_2d.cpp geometry/test_solid_3d.cpp geometry/test_casting.cpp geometry/test_fibre_seeding.cpp geometry/test_inclusion_seeding.cpp
               geometry/test_box_wall_seeding.cpp LIBS fibresph_postproc)
 fibresph_test(test_io SOURCES io/test_scene.cpp io/test_casting_scene.cpp io/test_mesh_scene.cpp io/test_vtk_writers.cpp io/test_command_line.cpp io/test_checkpoint.cpp io/test_scene_fuzz.cpp
@@ -61,7 +61,7 @@ fibresph_test(test_validation LABEL validation
               SOURCES validation/test_poiseuille.cpp validation/test_hydrostatic.cpp validation/test_dam_break.cpp
                       validation/test_stiff_block.cpp validation/test_arrest.cpp validation/test_casting_fill.cpp
                       validation/test_fibre_couette.cpp validation/test_hard_cases.cpp validation/test_determinism.cpp validation/test_spill.cpp
-                      validation/test_heavy_inclusion.cpp
+                      validation/test_heavy_inclusion.cpp validation/test_exact_yield.cpp
               LIBS fibresph_io fibresph_postproc LONG ${long_validation})
 fibresph_test(test_postproc SOURCES postproc/test_orientation_field.cpp postproc/test_fibre_statistics.cpp
               LIBS fibresph_render ${VTK_LIBRARIES})

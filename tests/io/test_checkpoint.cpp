@@ -90,6 +90,29 @@ TEST(Checkpoint, ReadsBackRigidInclusions) {
   fs::remove_all(dir);
 }
 
+// The exact yield's multiplier (particles.yield_stress) warm-starts the next step, so a run resumed
+// from a checkpoint goes on as the uninterrupted one, bit for bit: the flowing film of
+// examples/bingham_film_2d.json at 1.5 times its critical slope.
+TEST(Checkpoint, CarriesTheYieldStressSoAResumedRunGoesOnBitForBit) {
+  const std::vector<std::string> film = {"gravity=[1.3043,-9.7229]"};
+  auto sim = testing::make_simulation<2>("bingham_film_2d.json", film);
+  for (int i = 0; i < 4; ++i) sim->step(1.0);
+  const fs::path dir = scratch("checkpoint_yield_stress");
+  write_checkpoint(dir / "a.ckpt", "film", sim->particles(), sim->state());
+  auto back = read_checkpoint<2>(dir / "a.ckpt");
+  ASSERT_EQ(back.particles.yield_stress.size(), static_cast<std::size_t>(sim->particles().fluid_count));
+  EXPECT_TRUE(same_bits(back.particles.yield_stress, sim->particles().yield_stress));
+  Simulation<2> resumed(sim->settings(), std::move(back.particles));
+  resumed.restore(back.state);
+  for (int i = 0; i < 4; ++i) {
+    sim->step(1.0);
+    resumed.step(1.0);
+  }
+  EXPECT_TRUE(same_bits(resumed.particles().position, sim->particles().position));
+  EXPECT_TRUE(same_bits(resumed.particles().velocity, sim->particles().velocity));
+  fs::remove_all(dir);
+}
+
 std::string refusal(const fs::path& path, int dimension = 2) {
   try {
     if (dimension == 2)

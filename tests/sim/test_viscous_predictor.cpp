@@ -124,5 +124,44 @@ TEST(ViscousPredictor, UniformFlowFeelsTheFloorThroughItsGhostsOnly) {
   }
 }
 
+// The exact yield (viscosity.yield = augmented_lagrangian, sim/yield_formulation/): a free block of
+// Bingham mix turning rigidly, with a deformation of 0.1 1/s on top that its yield stress can stop
+// in one step, comes out of the step rigid: no strain rate beyond the iterations' tolerance. The
+// regularised law (m = 1e4 s, plug viscosity 1e8 Pa s) leaves it as it was (0.117 1/s measured):
+// Morris's operator is a Laplacian, which a uniform shear does not have, so only the block's edges
+// feel its viscosity. The registry makes no object for the regularised law.
+TEST(ViscousPredictor, ExactYieldStepLeavesAnUnyieldedBlockRigid) {
+  auto strain_after = [](const std::string& formulation) {
+    Block block("implicit", false);
+    block.settings.rheology = Rheology("bingham", {{"eta", eta}, {"tau0", 1e4}, {"m", 1e4}});
+    block.settings.yield_formulation = formulation;
+    block.settings.yield_tolerance = 1e-9;
+    block.settings.yield_iterations = 2000;
+    const double omega = 0.3, shear = 0.1;
+    for (int a = 0; a < block.q.fluid_count; ++a) {
+      const Vec<2> x = block.q.position.col(a) - Vec<2>(0.37, 0.38);
+      block.q.velocity.col(a) = omega * Vec<2>(-x[1], x[0]) + Vec<2>(shear * x[1], 0.0);
+    }
+    const VecArray<2> u_star = block.predict(1e-4);
+    const WallModel<2> model(block.q, block.walls, r0);
+    const StepContext<2> step{block.q, block.neighbours, block.correction, model, block.volume, 1e-4};
+    velocity_gradient(step, u_star, block.gradient);
+    double worst = 0.0;
+    for (int a = 0; a < block.q.fluid_count; ++a) worst = std::max(worst, shear_rate(block.gradient[a]));
+    return worst;
+  };
+  const double exact = strain_after("augmented_lagrangian"), regularised = strain_after("regularised");
+  RecordProperty("exact_yield_strain_rate", ::testing::PrintToString(exact));
+  RecordProperty("regularised_strain_rate", ::testing::PrintToString(regularised));
+  EXPECT_LT(exact, 1e-8);
+  EXPECT_GT(regularised, 0.05);
+  SimulationSettings<2> settings;
+  EXPECT_EQ(make_exact_yield<2>(settings), nullptr);
+  settings.yield_formulation = "augmented_lagrangian";
+  EXPECT_THROW(make_exact_yield<2>(settings), std::invalid_argument);  // a Newtonian mix has no yield stress
+  settings.yield_formulation = "exact";
+  EXPECT_THROW(make_exact_yield<2>(settings), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace fibresph
