@@ -24,6 +24,7 @@ double ideal_velocity(double y, double f) {
 struct ChannelCase {
   double xi;
   int across;
+  friend void PrintTo(const ChannelCase& c, std::ostream* os) { *os << "xi " << c.xi << ", " << c.across << " across"; }
 };
 
 class ExactYieldChannel : public ::testing::TestWithParam<ChannelCase> {};
