@@ -10,6 +10,7 @@
 #include "sim/strain_operator.hpp"
 #include "sim/walls.hpp"
 #include "support/hand_made_particles.hpp"
+#include "support/hand_made_step.hpp"
 
 namespace fibresph {
 namespace {
@@ -17,39 +18,19 @@ namespace {
 constexpr double r0 = 0.01;
 constexpr int side = 15;
 
-struct Lattice {
-  SimulationSettings<2> settings;
-  ParticleSet<2> q;
-  NeighbourList<2> neighbours;
-  KernelCorrection<2> correction;
-  std::vector<WallSettings<2>> walls{WallSettings<2>{}};
-  Eigen::VectorXd volume;
+struct Lattice : testing::HandMadeStep {
   StrainOperator<2> op;
 
   explicit Lattice(bool with_floor, Vec<2> floor_velocity = Vec<2>::Zero()) {
     settings.r0 = r0;
     settings.domain.upper = Vec<2>(1.0, 1.0);
     walls[0].velocity = floor_velocity;
-    std::vector<Vec<2>> mix, wall, normals;
-    for (int i = 0; i < side; ++i)
-      for (int j = 0; j < side; ++j) mix.push_back(Vec<2>(0.3 + i * r0, 0.3 + (j + 0.5) * r0));
-    if (with_floor)
-      for (int i = -4; i < side + 4; ++i)
-        for (int k = 0; k < 3; ++k) {
-          wall.push_back(Vec<2>(0.3 + i * r0, 0.3 - (k + 0.5) * r0));
-          normals.push_back(Vec<2>(0.0, 1.0));
-        }
-    q = testing::hand_made_particles<2>(mix, ParticleKind::fluid, wall, normals, 0.5 * r0, 2411.0 * r0 * r0);
-    for (int k = 0; k < q.size() - q.fluid_count; ++k) q.wall_depth[k] = (k % 3 + 0.5) * r0;
-    q.finalise();
-    neighbours.build(q, settings.domain, Kernel<2>(settings.kernel, settings.h()));
-    volume = q.mass.cwiseQuotient(q.density);
-    correction.compute(neighbours, volume, true);
+    q = testing::block_of_mix(side, r0, with_floor, 2411.0 * r0 * r0);
+    prepare();
   }
   void assemble() {
     const WallModel<2> model(q, walls, r0);
-    const StepContext<2> step{q, neighbours, correction, model, volume, 1e-3};
-    op.assemble(step, {});
+    op.assemble(step(model, 1e-3), {});
   }
   Eigen::VectorXd velocity() const { return Eigen::Map<const Eigen::VectorXd>(q.velocity.data(), 2 * q.fluid_count); }
   bool full_support(int a) const {

@@ -10,6 +10,7 @@
 #include "sim/viscosity.hpp"
 #include "sim/walls.hpp"
 #include "support/hand_made_particles.hpp"
+#include "support/hand_made_step.hpp"
 
 namespace fibresph {
 namespace {
@@ -17,13 +18,7 @@ namespace {
 constexpr double r0 = 0.01, rho = 2411.0, eta = 40.0;
 constexpr int side = 17;  // a side x side block of mix; its centre has a full support
 
-struct Block {
-  SimulationSettings<2> settings;
-  ParticleSet<2> q;
-  NeighbourList<2> neighbours;
-  KernelCorrection<2> correction;
-  std::vector<WallSettings<2>> walls{WallSettings<2>{}};
-  Eigen::VectorXd volume;
+struct Block : testing::HandMadeStep {
   std::vector<Mat<2>> gradient;
 
   // with_floor: a no-slip wall layer (three rows, r0 / 2 apart behind it) under the block.
@@ -34,30 +29,16 @@ struct Block {
     settings.viscosity_scheme = viscosity_scheme_from_name(scheme);
     settings.viscosity_solver = {"cg_ichol", 1e-12, 1000};
     settings.domain.upper = Vec<2>(1.0, 1.0);
-    std::vector<Vec<2>> mix, wall, normals;
-    for (int i = 0; i < side; ++i)
-      for (int j = 0; j < side; ++j) mix.push_back(Vec<2>(0.3 + i * r0, 0.3 + (j + 0.5) * r0));
-    if (with_floor)
-      for (int i = -4; i < side + 4; ++i)
-        for (int k = 0; k < 3; ++k) {
-          wall.push_back(Vec<2>(0.3 + i * r0, 0.3 - (k + 0.5) * r0));
-          normals.push_back(Vec<2>(0.0, 1.0));
-        }
-    q = testing::hand_made_particles<2>(mix, ParticleKind::fluid, wall, normals, 0.5 * r0, rho * r0 * r0);
-    // Each wall row is deeper than the one before it.
-    for (int k = 0; k < q.size() - q.fluid_count; ++k) q.wall_depth[k] = (k % 3 + 0.5) * r0;
+    q = testing::block_of_mix(side, r0, with_floor, rho * r0 * r0);
     q.density.setConstant(rho);
-    q.finalise();
+    prepare();
     q.effective_viscosity.setConstant(eta);
-    neighbours.build(q, settings.domain, Kernel<2>(settings.kernel, settings.h()));
-    volume = q.mass.cwiseQuotient(q.density);
-    correction.compute(neighbours, volume, true);
   }
   VecArray<2> predict(double dt) {
     const WallModel<2> model(q, walls, r0);
     ViscousPredictor<2> viscous(settings);
     VecArray<2> u_star;
-    const StepContext<2> step{q, neighbours, correction, model, volume, dt};
+    const StepContext<2> step = this->step(model, dt);
     velocity_gradient(step, q.velocity, gradient);
     viscous.predict(step, u_star, gradient);
     return u_star;
@@ -144,7 +125,7 @@ TEST(ViscousPredictor, ExactYieldStepLeavesAnUnyieldedBlockRigid) {
     }
     const VecArray<2> u_star = block.predict(1e-4);
     const WallModel<2> model(block.q, block.walls, r0);
-    const StepContext<2> step{block.q, block.neighbours, block.correction, model, block.volume, 1e-4};
+    const StepContext<2> step = block.step(model, 1e-4);
     velocity_gradient(step, u_star, block.gradient);
     double worst = 0.0;
     for (int a = 0; a < block.q.fluid_count; ++a) worst = std::max(worst, shear_rate(block.gradient[a]));

@@ -33,4 +33,22 @@ ParticleSet<D> hand_made_particles(const std::vector<Vec<D>>& mix, ParticleKind 
   return q;
 }
 
+// A side x side block of mix r0 apart, its first particle at (0.3, 0.3 + r0 / 2), optionally on a
+// floor at y = 0.3: a wall layer of three rows r0 apart, each deeper than the last, reaching four
+// spacings beyond the block on either side. Not finalised.
+inline ParticleSet<2> block_of_mix(int side, double r0, bool with_floor, double mass) {
+  std::vector<Vec<2>> mix, wall, normals;
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j) mix.push_back(Vec<2>(0.3 + i * r0, 0.3 + (j + 0.5) * r0));
+  if (with_floor)
+    for (int i = -4; i < side + 4; ++i)
+      for (int k = 0; k < 3; ++k) {
+        wall.push_back(Vec<2>(0.3 + i * r0, 0.3 - (k + 0.5) * r0));
+        normals.push_back(Vec<2>(0.0, 1.0));
+      }
+  ParticleSet<2> q = hand_made_particles<2>(mix, ParticleKind::fluid, wall, normals, 0.5 * r0, mass);
+  for (int k = 0; k < q.size() - q.fluid_count; ++k) q.wall_depth[k] = (k % 3 + 0.5) * r0;
+  return q;
+}
+
 }  // namespace fibresph::testing
