@@ -15,6 +15,7 @@
 #include "io/scene_schema.hpp"
 #include "sim/kernel.hpp"
 #include "sim/pressure_scheme.hpp"
+#include "sim/yield_formulation.hpp"
 #include "sim/wall_condition.hpp"
 
 namespace fibresph::io {
@@ -528,16 +529,14 @@ void check_material(const std::string& source, const json& s) {
                                          show(m[p.name]) + ": that law has no " + p.name + " (" + show(*p.neutral_value) +
                                          " would be the same law); choose a law that takes it");
   }
-  if (s["viscosity"]["yield"] == "augmented_lagrangian") {
-    const Rheology rheology = detail::rheology(m);
-    const bool linear = law == "bingham" || (law == "herschel_bulkley" && m["n"].get<double>() == 1.0);
-    if (!linear || rheology.yield_stress() <= 0.0)
-      fail(source, "viscosity.yield",
-           "value \"augmented_lagrangian\" needs a Bingham mix with a yield stress (material.model bingham, or herschel_bulkley "
-           "with n = 1, and material.tau0 > 0); the mix is law " + law + " with tau0 = " + show(m["tau0"]));
-    if (s["viscosity"]["scheme"] == "explicit")
-      fail(source, "viscosity.scheme", "value \"explicit\" cannot take viscosity.yield = \"augmented_lagrangian\", whose velocity "
-                                       "step is the implicit system; use \"implicit\" or \"auto\"");
+  // The yield formulation says which mixes it takes (sim/yield_formulation.hpp).
+  const std::string yield = s["viscosity"]["yield"];
+  if (const YieldFormulationEntry* formulation = find_yield_formulation(yield)) {
+    const std::string why = formulation->refusal(detail::rheology(m));
+    if (!why.empty()) fail(source, "viscosity.yield", "value " + show(s["viscosity"]["yield"]) + " " + why);
+    if (formulation->exact && s["viscosity"]["scheme"] == "explicit")
+      fail(source, "viscosity.scheme", "value \"explicit\" cannot take viscosity.yield = " + show(s["viscosity"]["yield"]) +
+                                       ", whose velocity step is the implicit system; use \"implicit\" or \"auto\"");
   }
   if (s["viscosity"]["scheme"] != "explicit") return;
   const double r0 = s["resolution"]["r0"], mu = detail::rheology(m).max_viscosity();

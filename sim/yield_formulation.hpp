@@ -57,6 +57,8 @@ struct YieldFormulationEntry {
   std::string name;  // the value of viscosity.yield
   std::string doc;   // its part of docs/scene-format.md
   bool exact;        // a multiplier in particles.yield_stress, its iterations in metrics.csv
+  // Why a mix cannot take it ("" when it can), for io/scene.cpp's message and the constructor.
+  std::function<std::string(const Rheology&)> refusal;
   // nullptr for the regularised law (no object).
   std::function<std::unique_ptr<ExactYield<2>>(const SimulationSettings<2>&)> make_2d;
   std::function<std::unique_ptr<ExactYield<3>>(const SimulationSettings<3>&)> make_3d;

@@ -24,6 +24,7 @@
 // formulation holds the divergence against the PPE's relaxation and the volume drifts. lambda is warm-started from the last step
 // (particles.yield_stress, checkpointed); q starts at 0, the PPE taking the whole pressure after.
 #include <cmath>
+#include <sstream>
 
 #include "sim/strain_operator.hpp"
 #include "sim/yield_formulation.hpp"
@@ -31,14 +32,20 @@
 namespace fibresph {
 namespace {
 
-// The plastic viscosity of a law whose stress beyond yield is linear in the strain rate.
+// A Bingham mix: a law whose stress beyond yield is linear in the strain rate, with a yield stress.
+std::string refusal(const Rheology& rheology) {
+  const std::string& law = rheology.law_name();
+  const bool linear = law == "bingham" || (law == "herschel_bulkley" && rheology.parameters().at("n") == 1.0);
+  if (linear && rheology.yield_stress() > 0.0) return "";
+  std::ostringstream why;
+  why << "needs a Bingham mix with a yield stress (material.model bingham, or herschel_bulkley with n = 1, and material.tau0 > 0); "
+         "the mix is law " << law << " with tau0 = " << rheology.yield_stress();
+  return why.str();
+}
+
 double plastic_viscosity(const Rheology& rheology) {
-  const auto& p = rheology.parameters();
-  const bool linear = rheology.law_name() == "bingham" || (rheology.law_name() == "herschel_bulkley" && p.at("n") == 1.0);
-  if (!linear || rheology.yield_stress() <= 0.0)
-    throw std::invalid_argument("the augmented Lagrangian needs a Bingham mix (law bingham, or herschel_bulkley with n = 1) "
-                                "with a yield stress; law '" + rheology.law_name() + "' is not one");
-  return p.at("eta");
+  if (const std::string why = refusal(rheology); !why.empty()) throw std::invalid_argument("the augmented Lagrangian " + why);
+  return rheology.parameters().at("eta");
 }
 
 template <int D>
@@ -67,7 +74,8 @@ class AugmentedLagrangian final : public ExactYield<D> {
   Strain operator_;
   std::vector<char> held_;          // rows of C: the mix off the free surface
   Eigen::VectorXd tensor_volume_;   // V_a for each tensor entry
-  Eigen::VectorXd strain_, stress_, rhs_, velocity_, divergence_, pressure_;
+  Eigen::VectorXd volume_;          // V_a of the fluid particles
+  Eigen::VectorXd strain_, stress_, rhs_, velocity_, previous_, divergence_, pressure_;
   std::vector<Mat<D>> gamma_;
 };
 
@@ -81,6 +89,7 @@ void AugmentedLagrangian<D>::assemble(const StepContext<D>& step) {
     held_[a] = particles.free_surface[a] == 0;
     tensor_volume_.template segment<T>(T * a).setConstant(step.volume[a]);
   }
+  volume_ = step.volume.head(n);
   operator_.assemble(step, held_);
 }
 
@@ -101,9 +110,8 @@ SolveReport AugmentedLagrangian<D>::solve_velocity(const StepContext<D>& step, c
   const int n = step.fluid_count();
   for (int a = 0; a < n; ++a) Strain::set_tensor(stress_, a, lambda[a] - 2.0 * r * gamma_[a]);
   stress_ += 2.0 * r * operator_.wall_strain;
-  const Eigen::VectorXd volume = step.volume.head(n);
   rhs_ = -step.dt * (operator_.strain.transpose() * tensor_volume_.cwiseProduct(stress_)) +
-         step.dt * (operator_.divergence.transpose() * volume.cwiseProduct(pressure_ - r * operator_.wall_divergence));
+         step.dt * (operator_.divergence.transpose() * volume_.cwiseProduct(pressure_ - r * operator_.wall_divergence));
   return solve.solve(rhs_, u_star);
 }
 
@@ -118,11 +126,10 @@ ViscousReport AugmentedLagrangian<D>::predict(const StepContext<D>& step, const 
   // the iterations converge, not where to.
   const double r = settings_.yield_penalty * settings_.density * settings_.r0 * settings_.r0 / step.dt;
   assemble(step);
-  const Eigen::VectorXd volume = step.volume.head(n);
   const SparseMatrix& B = operator_.strain;
   const SparseMatrix& C = operator_.divergence;
   const SparseMatrix penalty = (2.0 * r * step.dt) * SparseMatrix(B.transpose() * tensor_volume_.asDiagonal() * B) +
-                               (r * step.dt) * SparseMatrix(C.transpose() * volume.asDiagonal() * C);
+                               (r * step.dt) * SparseMatrix(C.transpose() * volume_.asDiagonal() * C);
   ViscousReport report;
   report.picard_sweeps = 1;
   u_star = particles.velocity;
@@ -147,7 +154,7 @@ ViscousReport AugmentedLagrangian<D>::predict(const StepContext<D>& step, const 
     report.converged = report.converged && linear.converged;
     report.yield_iterations = k + 1;
     if (!linear.converged) break;
-    const Eigen::VectorXd previous = velocity_;
+    previous_.swap(velocity_);
     velocity_ = Eigen::Map<const Eigen::VectorXd>(u_star.data(), D * n);
     strain_ = B * velocity_ + operator_.wall_strain;
     divergence_ = C * velocity_ + operator_.wall_divergence;
@@ -156,7 +163,7 @@ ViscousReport AugmentedLagrangian<D>::predict(const StepContext<D>& step, const 
     for (int a = 0; a < n; ++a) {
       residual = std::max(residual, update_multiplier(a, r, lambda[a]));
       largest = std::max(largest, std::sqrt(2.0) * gamma_[a].norm());
-      change = std::max(change, (velocity_ - previous).template segment<D>(D * a).norm());
+      change = std::max(change, (velocity_ - previous_).template segment<D>(D * a).norm());
     }
     report.yield_residual = std::max(residual, change / settings_.r0);
     if (report.yield_residual < settings_.yield_tolerance + settings_.yield_relative_tolerance * largest) break;
@@ -176,7 +183,7 @@ YieldFormulationEntry augmented_lagrangian_yield() {
           "unyielded region has no strain rate at all, so a plug is rigid and a film below its critical slope stands; "
           "Bingham mixes only (material.model bingham, or herschel_bulkley with n = 1), implicit viscosity; "
           "viscosity.yield_penalty, yield_iterations and the yield tolerances control its iterations",
-          true,
+          true, refusal,
           [](const SimulationSettings<2>& s) { return std::unique_ptr<ExactYield<2>>(std::make_unique<AugmentedLagrangian<2>>(s)); },
           [](const SimulationSettings<3>& s) { return std::unique_ptr<ExactYield<3>>(std::make_unique<AugmentedLagrangian<3>>(s)); }};
 }

@@ -9,6 +9,7 @@ YieldFormulationEntry regularised_yield() {
   return {"regularised",
           "the law's effective viscosity in Morris's operator (paper eq. 1; a plug creeps at stress / (eta + m tau0))",
           false,
+          [](const Rheology&) { return std::string(); },
           [](const SimulationSettings<2>&) { return std::unique_ptr<ExactYield<2>>(); },
           [](const SimulationSettings<3>&) { return std::unique_ptr<ExactYield<3>>(); }};
 }
