@@ -12,8 +12,9 @@ ViscousPredictor<D>::ViscousPredictor(const SimulationSettings<D>& settings)
     : settings_(settings), explicit_(settings.viscosity_scheme == ViscosityScheme::explicit_),
       stress_form_(settings.stress_form_weight > 0.0 && !settings.rheology.is_newtonian()),
       laplacian_(Kernel<D>(settings.kernel, settings.h()), settings.r0) {
-  if (!settings.rheology.is_newtonian()) pair_mean_ = make_pair_mean<D>(settings.pair_mean);
   exact_yield_ = make_exact_yield<D>(settings);
+  // An exact-yield step takes one constant viscosity for every pair.
+  if (!settings.rheology.is_newtonian() && !exact_yield_) pair_mean_ = make_pair_mean<D>(settings.pair_mean);
   if (exact_yield_) {
     explicit_ = false;
     stress_form_ = false;  // the formulation carries the yield stress itself
