@@ -84,6 +84,25 @@ void extrapolate(Measurement& m, double simulated) {
   m.note = note;
 }
 
+// The phases' shares of their total, largest first, those under 1 % left out.
+std::string profile_text(const StepPhases& p) {
+  const double total = p.total();
+  if (!(total > 0.0)) return "";
+  std::vector<std::pair<double, const char*>> parts = {
+      {p.neighbours, "neighbours"}, {p.surface, "surface"},     {p.rheology, "rheology"},
+      {p.viscous, "viscous"},       {p.ppe_assembly, "PPE set-up"}, {p.ppe_solve, "PPE solve"},
+      {p.corrector, "corrector"},   {p.shifting, "shifting"},   {p.other, "other"}};
+  std::sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::string text;
+  for (const auto& [seconds, name] : parts) {
+    if (seconds < 0.01 * total) continue;
+    char part[48];
+    std::snprintf(part, sizeof part, "%s%s %.0f %%", text.empty() ? "" : ", ", name, 100.0 * seconds / total);
+    text += part;
+  }
+  return text;
+}
+
 // Counts what a run costs: steps, solver iterations, wall time and peak memory, at a thread count.
 class Meter {
  public:
@@ -102,6 +121,7 @@ class Meter {
     ++steps_;
     ppe_ += record.ppe_iterations;
     viscous_ += record.viscous_iterations;
+    phases_ += record.phases;
   }
   template <int D>
   void advance(Simulation<D>& sim, double until) {
@@ -120,6 +140,7 @@ class Meter {
     m.viscous_iterations_per_step = steps_ > 0 ? static_cast<double>(viscous_) / steps_ : 0.0;
     m.peak_memory_mb = peak_memory_mb();
     m.threads = threads_;
+    m.profile = profile_text(phases_);
   }
 
   // The explicit scheme's run, measured over its first steps and extrapolated to `simulated`
@@ -133,6 +154,7 @@ class Meter {
   int threads_;
   clock::time_point start_;
   long steps_ = 0, ppe_ = 0, viscous_ = 0;
+  StepPhases phases_;
 };
 
 template <class Level, class RunOne>
@@ -671,6 +693,10 @@ std::vector<Variant> peer_variants(const std::vector<std::string>& one_sweep) {
       // (0.4 of the particle diameter), the step count the peers' timing is for.
       {"amg_one_sweep_alpha0.2", joined(one_sweep, {"time.alpha1=0.2"})},
       {"amg_one_sweep_alpha0.3", joined(one_sweep, {"time.alpha1=0.3"})},
+      // The CFL bound on the spray too (time.spray_coefficient = alpha1, the paper's eq. 12 on
+      // every particle): what the spray's own bound saves, and what it costs in error.
+      {"amg_one_sweep_alpha0.3_cfl_on_spray", joined(one_sweep, {"time.alpha1=0.3", "time.spray_coefficient=0.3"})},
+      {"amg_one_sweep_alpha0.4", joined(one_sweep, {"time.alpha1=0.4"})},
       {"cholmod", {"pressure.solver=cholmod"}, false, corrected_finest}};
 }
 
@@ -697,6 +723,9 @@ std::vector<Measurement> peer_dam_break(const Options& options) {
     m.error = std::abs(run.arrival - ref.arrival) / ref.arrival;
     m.error2_name = "run-up at 1 s";
     m.error2 = std::abs(run.run_up - ref.run_up) / ref.run_up;
+    char note[96];
+    std::snprintf(note, sizeof note, "arrival %.4f s (reference %.4f s)", run.arrival, ref.arrival);
+    m.note = m.note.empty() ? note : m.note + "; " + note;
     return m;
   });
   rows.insert(rows.end(), measured.begin(), measured.end());

@@ -56,6 +56,7 @@ void print_row(const Measurement& m) {
               wall_text(m).c_str(), m.particle_steps_per_second, m.ppe_iterations_per_step,
               m.viscous_iterations_per_step, m.peak_memory_mb, percent(m.error).c_str(), percent(m.error2).c_str(),
               m.note.empty() ? "" : ("  " + m.note).c_str());
+  if (!m.profile.empty()) std::printf("    step profile: %s\n", m.profile.c_str());
   std::fflush(stdout);
 }
 
@@ -64,14 +65,14 @@ void write_csv(const std::filesystem::path& path, const std::vector<Measurement>
   out.precision(10);
   out << "case,dimension,variant,level,reference,particles,steps,simulated_seconds,mean_dt,wall_seconds,"
          "particle_steps_per_second,ppe_iterations_per_step,viscous_iterations_per_step,peak_memory_mb,threads,"
-         "error_name,error,error2_name,error2,extrapolated,note\n";
+         "error_name,error,error2_name,error2,extrapolated,note,step_profile\n";
   auto quoted = [](const std::string& s) { return "\"" + s + "\""; };
   for (const auto& m : rows)
     out << m.case_name << ',' << m.dimension << ',' << m.variant << ',' << quoted(m.level) << ',' << m.reference << ','
         << m.particles << ',' << m.steps << ',' << m.simulated << ',' << m.mean_dt << ',' << m.wall_seconds << ','
         << m.particle_steps_per_second << ',' << m.ppe_iterations_per_step << ',' << m.viscous_iterations_per_step
         << ',' << m.peak_memory_mb << ',' << m.threads << ',' << quoted(m.error_name) << ',' << m.error << ','
-        << quoted(m.error2_name) << ',' << m.error2 << ',' << m.extrapolated << ',' << quoted(m.note) << '\n';
+        << quoted(m.error2_name) << ',' << m.error2 << ',' << m.extrapolated << ',' << quoted(m.note) << ',' << quoted(m.profile) << '\n';
   io::write_text_atomically(path, out.str());
 }
 
@@ -210,7 +211,8 @@ std::string markdown(const Case& c, const std::vector<Measurement>& rows, const 
        << format("%.3g", m->particle_steps_per_second) << " | " << format("%.1f", m->ppe_iterations_per_step) << " | "
        << format("%.1f", m->viscous_iterations_per_step) << " | " << (std::isnan(m->peak_memory_mb) ? "-" : format("%.0f", m->peak_memory_mb))
        << " | " << (m->reference ? "reference" : percent(m->error)) << " | " << (m->reference ? "-" : percent(m->error2))
-       << " | " << m->note << " |\n";
+       << " | " << m->note << (m->note.empty() || m->profile.empty() ? "" : "; ")
+       << (m->profile.empty() ? "" : "step: " + m->profile) << " |\n";
   // Thread speed-up: the same variant and level at the fewest and the most threads.
   std::map<std::pair<std::string, std::string>, std::map<int, double>> walls;
   for (const Measurement* m : mine)

@@ -33,6 +33,9 @@ struct Measurement {
   bool extrapolated = false;     // wall time and steps extrapolated from a short run (explicit viscosity)
   bool reference = false;        // the reference run itself
   std::string note;
+  // Where a step's wall time went (sim/step_phases.hpp), in per cent of the steps' total, largest
+  // first: "neighbours 12 %, PPE solve 35 %, ...". Empty for a saved reference.
+  std::string profile;
 };
 
 }  // namespace fibresph::bench

@@ -65,6 +65,9 @@ std::vector<std::string> differing_scene_keys(const nlohmann::json& run, const n
   for (const auto& change : nlohmann::json::diff(expected, run)) {
     const std::string key = change.at("path").get<std::string>();
     if (key == "/pressure/solver" || key == "/viscosity/solver") continue;
+    // A key the reference's program did not have yet (the schema grew since it was saved): the
+    // run takes its default, the reference ran without it.
+    if (change.at("op") == "remove") continue;
     keys.push_back(key);
   }
   return keys;

@@ -329,6 +329,7 @@ std::vector<KeySpec> time_and_output_keys() {
   return {
       positive("time.end", json(), "s", "Simulated time at which the run ends."),
       positive("time.alpha1", 0.1, "-", "CFL coefficient of paper eq. 12: dt <= alpha1 r0 / V_max.", 1.0),
+      positive("time.spray_coefficient", 1.0, "-", "CFL coefficient of spray, the surface particles with no wall and no particle of unknown pressure within the support (they fly ballistically): dt <= c r0 / V_spray, while time.alpha1 bounds the rest; each drop moves less than the support per step, so it meets the bulk or a wall within reach. time.alpha1 here is the paper's CFL on every particle.", 2.0),
       positive("time.alpha2", 0.1, "-", "Viscous coefficient of paper eq. 12: dt <= alpha2 r0^2 rho / mu (explicit viscosity).", 1.0),
       positive("time.force_coefficient", 0.1, "-", "Body-force limit dt <= c sqrt(h / |g|); bounds dt while the mix is nearly at rest (0.25 let a settled casting blow up).", 1.0),
       positive("time.pressure_coefficient", 0.5, "-", "Pressure-wave limit dt <= c h / sqrt(2 p_max / rho) of the symmetric pressure gradient (pressure.gradient = symmetric, pressure.scheme not incremental), whose pair forces act like a compressible fluid with that sound speed; it binds at fine r0, where it is smaller than the CFL and body-force limits (without it the 1e6-particle dam break blew up).", 10.0),

@@ -22,7 +22,7 @@ void connected_groups(const NeighbourList<D>& neighbours, int fluid_count, std::
     if (!joins(a)) continue;
     for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
       const int b = neighbours.neighbour(p);
-      if (b >= fluid_count || !joins(b)) continue;
+      if (b <= a || b >= fluid_count || !joins(b)) continue;  // each pair once: the list is symmetric
       const int ra = root(a), rb = root(b);
       if (ra != rb) group[std::max(ra, rb)] = std::min(ra, rb);
     }

@@ -19,7 +19,7 @@ KernelType kernel_type_from_name(const std::string& name) { return entry_steps(k
 const char* to_string(KernelType type) { return entry_name(kernel_types(), type); }
 
 template <int D>
-Kernel<D>::Kernel(KernelType type, double h) : type_(type), h_(h) {
+Kernel<D>::Kernel(KernelType type, double h) : type_(type), h_(h), inv_h_(1.0 / h), support_(2.0 * h) {
   const double pi = 3.14159265358979323846;
   const double hd = D == 2 ? h * h : h * h * h;
   if (type == KernelType::wendland_c2)

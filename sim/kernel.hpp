@@ -23,11 +23,11 @@ class Kernel {
 
   KernelType type() const { return type_; }
   double h() const { return h_; }
-  double support() const { return 2.0 * h_; }
+  double support() const { return support_; }
 
   double value(double r) const {
-    const double q = r / h_;
-    if (q >= 2.0) return 0.0;
+    if (r >= support_) return 0.0;  // r, not r / h: exactly zero from the support on
+    const double q = r * inv_h_;
     if (type_ == KernelType::wendland_c2) {
       const double t = 1.0 - 0.5 * q;
       return alpha_ * t * t * t * t * (2.0 * q + 1.0);
@@ -37,26 +37,25 @@ class Kernel {
     return alpha_ * 0.25 * t * t * t;
   }
 
-  // dW/dr divided by r, so that grad_a W_ab = gradient_factor(r) * (x_a - x_b).
+  // dW/dr divided by r, so that grad_a W_ab = gradient_factor(r) * (x_a - x_b). Wendland's
+  // dW/dq = -5 q t^3 carries the factor q = r / h, so its quotient by r needs no division.
   double gradient_factor(double r) const {
-    const double q = r / h_;
-    if (q >= 2.0 || r <= 0.0) return 0.0;
-    double dw_dq;
+    if (r >= support_ || r <= 0.0) return 0.0;
+    const double q = r * inv_h_;
     if (type_ == KernelType::wendland_c2) {
       const double t = 1.0 - 0.5 * q;
-      dw_dq = -5.0 * q * t * t * t;
-    } else if (q < 1.0) {
-      dw_dq = -3.0 * q + 2.25 * q * q;
-    } else {
-      const double t = 2.0 - q;
-      dw_dq = -0.75 * t * t;
+      return -5.0 * alpha_ * inv_h_ * inv_h_ * t * t * t;
     }
-    return alpha_ * dw_dq / (h_ * r);
+    if (q < 1.0) return alpha_ * inv_h_ * inv_h_ * (-3.0 + 2.25 * q);
+    const double t = 2.0 - q;
+    return -0.75 * alpha_ * inv_h_ * t * t / r;
   }
 
  private:
   KernelType type_;
   double h_;
+  double inv_h_;
+  double support_;
   double alpha_;
 };
 

@@ -59,6 +59,7 @@ class HypreAmgPcgSolver final : public LinearSolver {
 
   bool compute(const SparseMatrix& a) override { return build(a, false); }
   bool compute_same_unknowns(const SparseMatrix& a) override { return build(a, true); }
+  bool needs_sorted_entries(long) const override { return false; }
 
   SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
     SolveReport report;

@@ -61,8 +61,10 @@ void make_grid(const ParticleSet<D>& particles, const Domain<D>& domain, double 
   for (int s = 0; s < n; ++s) grid.sorted_position.col(s) = particles.position.col(grid.sorted[s]);
 }
 
-// Calls visit(b, x_b) for every particle in the 3^D cells around x (each cell once, also when a periodic
-// axis has fewer than three cells).
+// Calls visit(s) for every slot s of grid.sorted in the 3^D cells around x (each cell once, also
+// when a periodic axis has fewer than three cells). Cells are numbered with the first axis
+// fastest, so the (up to) three cells along it that a non-periodic first axis gives are one
+// contiguous run of slots: 3 runs in 2D, 9 in 3D.
 template <int D, class Visit>
 void for_each_candidate(const CellGrid<D>& grid, const Vec<D>& x, Visit&& visit) {
   const auto centre = grid.coords(x);
@@ -83,16 +85,43 @@ void for_each_candidate(const CellGrid<D>& grid, const Vec<D>& x, Visit&& visit)
     }
     axis_count[k] = count;
   }
+  // A periodic first axis may wrap: its cells are then taken one by one.
+  const int runs = grid.periodic[0] ? axis_count[0] : 1;
   std::array<int, D> pick{};
   while (true) {
     std::array<int, D> c{};
-    for (int k = 0; k < D; ++k) c[k] = axis_cells[k][pick[k]];
-    const long id = grid.linear(c);
-    for (int s = grid.cell_start[id]; s < grid.cell_start[id + 1]; ++s) visit(grid.sorted[s], grid.sorted_position.col(s));
-    int k = 0;
+    for (int k = 1; k < D; ++k) c[k] = axis_cells[k][pick[k]];
+    for (int run = 0; run < runs; ++run) {
+      c[0] = axis_cells[0][run];
+      const long first = grid.linear(c);
+      const long last = grid.periodic[0] ? first : first + axis_count[0] - 1;
+      for (int s = grid.cell_start[first]; s < grid.cell_start[last + 1]; ++s) visit(s);
+    }
+    int k = 1;
     while (k < D && ++pick[k] == axis_count[k]) pick[k++] = 0;
     if (k == D) break;
   }
+}
+
+// One row's pairs: neighbour and x_a - x_b (D values each) of every candidate within the support.
+template <int D, bool Periodic>
+void find_row(int a, const ParticleSet<D>& particles, const Domain<D>& domain, const CellGrid<D>& grid,
+              double support2, std::vector<int>& neighbour, std::vector<double>& displacement) {
+  const Vec<D> xa = particles.position.col(a);
+  const double* sorted_x = grid.sorted_position.data();
+  for_each_candidate(grid, xa, [&](int s) {
+    Vec<D> d;
+    if constexpr (Periodic) {
+      d = domain.displacement(xa, grid.sorted_position.col(s));
+    } else {
+      for (int k = 0; k < D; ++k) d[k] = xa[k] - sorted_x[static_cast<std::size_t>(D) * s + k];
+    }
+    if (d.squaredNorm() >= support2) return;
+    const int b = grid.sorted[s];
+    if (b == a) return;
+    neighbour.push_back(b);
+    for (int k = 0; k < D; ++k) displacement.push_back(d[k]);
+  });
 }
 
 }  // namespace
@@ -121,16 +150,13 @@ void NeighbourList<D>::build(const ParticleSet<D>& particles, const Domain<D>& d
     PairBlock& block = blocks_[t];
     block.neighbour.clear();
     block.displacement.clear();
+    const bool periodic = std::any_of(domain.periodic.begin(), domain.periodic.end(), [](bool p) { return p; });
     for (int a = first; a < last; ++a) {
-      const Vec<D> xa = particles.position.col(a);
       const auto before = block.neighbour.size();
-      for_each_candidate(grid, xa, [&](int b, const auto& xb) {
-        if (b == a) return;
-        const Vec<D> d = domain.displacement(xa, xb);
-        if (d.squaredNorm() >= support2) return;
-        block.neighbour.push_back(b);
-        for (int k = 0; k < D; ++k) block.displacement.push_back(d[k]);
-      });
+      if (periodic)
+        find_row<D, true>(a, particles, domain, grid, support2, block.neighbour, block.displacement);
+      else
+        find_row<D, false>(a, particles, domain, grid, support2, block.neighbour, block.displacement);
       offset_[a + 1] = static_cast<int>(block.neighbour.size() - before);
     }
 #pragma omp barrier

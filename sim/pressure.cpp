@@ -3,6 +3,8 @@
 #include "sim/enclosed_voids.hpp"
 #include "sim/fluid_groups.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <limits>
 
@@ -57,6 +59,7 @@ PressureReport PressureProjection<D>::solve(const StepContext<D>& step, const Ve
   auto& particles = step.particles;
   const auto& volume = step.volume;
   PressureReport report;
+  const double start = omp_get_wtime();
   increment_ = increment;
   const int n = particles.fluid_count;
   set_surface_values(particles);
@@ -69,6 +72,7 @@ PressureReport PressureProjection<D>::solve(const StepContext<D>& step, const Ve
     report.residual = std::numeric_limits<double>::quiet_NaN();
     return report;
   }
+  report.assembly_seconds = omp_get_wtime() - start;
   solve_sweeps(step, u_star, report);
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) particles.pressure[a] = increment ? particles.pressure[a] + field_[a] : field_[a];
@@ -99,19 +103,17 @@ int PressureProjection<D>::classify_groups(const ParticleSet<D>& particles, cons
   // sweep), and a weak tie to the previous pressure, 1e-6 of the diagonal, fixes its level at the
   // old mean without a point source. Groups come from union-find over fluid pairs.
   const int n = particles.fluid_count;
-  std::vector<int> group;
-  connected_groups(neighbours, n, group, [](int) { return true; });
-  std::vector<char> open(n, 0);
+  connected_groups(neighbours, n, group_, [](int) { return true; });
+  group_open_.assign(n, 0);
   for (int a = 0; a < n; ++a)
-    if (particles.free_surface[a]) open[group[a]] = 1;
+    if (particles.free_surface[a]) group_open_[group_[a]] = 1;
   open_.resize(n);
-  for (int a = 0; a < n; ++a) open_[a] = open[group[a]];
   int interior = 0;
-  closed_group_.assign(n, -1);
+  closed_group_.resize(n);
   for (int a = 0; a < n; ++a) {
-    if (particles.free_surface[a]) continue;
-    if (!open[group[a]]) closed_group_[a] = group[a];
-    ++interior;
+    open_[a] = group_open_[group_[a]];
+    closed_group_[a] = particles.free_surface[a] || open_[a] ? -1 : group_[a];
+    interior += !particles.free_surface[a];
   }
   any_closed_ = std::any_of(closed_group_.begin(), closed_group_.end(), [](int g) { return g >= 0; });
   return interior;
@@ -130,7 +132,11 @@ void PressureProjection<D>::assemble(const StepContext<D>& step, const VecArray<
   const auto& dirichlet = step.particles.free_surface;
   unknown_volume_.resize(n);
   tie_rhs_.setZero(n);
-  std::vector<int> start(n + 1, 0);
+  // The matrix is written in place, row by row: it is symmetric, so its compressed columns are
+  // its rows, and each row's entries are the diagonal and the unknown neighbours.
+  matrix_.resize(n, n);
+  int* start = matrix_.outerIndexPtr();
+  start[0] = 0;
   for (int a = 0; a < n; ++a) {
     int entries = 1;
     if (!dirichlet[a])
@@ -140,14 +146,35 @@ void PressureProjection<D>::assemble(const StepContext<D>& step, const VecArray<
       }
     start[a + 1] = start[a] + entries;
   }
-  triplets_.resize(start[n]);
+  matrix_.resizeNonZeros(start[n]);
   base_rhs_.resize(n);
   solution_.resize(n);
   truncation_.resize(D, n);
+  const bool sort = solver_->needs_sorted_entries(n);
 #pragma omp parallel for schedule(static)
-  for (int a = 0; a < n; ++a) assemble_row(a, step, u_star, start[a]);
-  matrix_.resize(n, n);
-  matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+  for (int a = 0; a < n; ++a) {
+    assemble_row(a, step, u_star, start[a]);
+    if (sort) sort_row(start[a], start[a + 1]);
+  }
+}
+
+// Orders a row's entries by column, as a compressed sparse matrix keeps them (insertion sort: a
+// row holds a few tens of entries, in the cell order of the neighbour search).
+template <int D>
+void PressureProjection<D>::sort_row(int first, int last) {
+  int* column = matrix_.innerIndexPtr();
+  double* value = matrix_.valuePtr();
+  for (int i = first + 1; i < last; ++i) {
+    const int c = column[i];
+    const double v = value[i];
+    int j = i;
+    for (; j > first && column[j - 1] > c; --j) {
+      column[j] = column[j - 1];
+      value[j] = value[j - 1];
+    }
+    column[j] = c;
+    value[j] = v;
+  }
 }
 
 // Row a of the PPE (eq. 9): the Laplacian's entries from t on (its diagonal at t), the divergence of
@@ -178,7 +205,7 @@ void PressureProjection<D>::assemble_row(int a, const StepContext<D>& step, cons
       // Boundary neighbours carry a's own u* in the divergence: their share is the Neumann term.
       divergence += volume[b] * (u_star.col(b) - ua).dot(step.correction.corrected_gradient(a, p, neighbours));
       if (!dirichlet[b])
-        triplets_[t++] = {a, b, -c};
+        set_entry(t++, b, -c);
       else
         rhs += c * field_[b];  // known Dirichlet value
     } else {
@@ -190,7 +217,7 @@ void PressureProjection<D>::assemble_row(int a, const StepContext<D>& step, cons
   if (dirichlet[a]) {
     base_rhs_[a] = 0.0;
     solution_[a] = 0.0;
-    triplets_[diagonal_entry] = {a, a, diagonal > 0.0 ? diagonal : 1.0};
+    set_entry(diagonal_entry, a, diagonal > 0.0 ? diagonal : 1.0);
     return;
   }
   base_rhs_[a] = rhs - volume[a] * rho / dt * (divergence - volume_correction_.target_divergence(a, dt));
@@ -199,7 +226,7 @@ void PressureProjection<D>::assemble_row(int a, const StepContext<D>& step, cons
     diagonal += tie;
     tie_rhs_[a] = tie * (increment_ ? 0.0 : particles.pressure[a]);
   }
-  triplets_[diagonal_entry] = {a, a, diagonal};
+  set_entry(diagonal_entry, a, diagonal);
   solution_[a] = increment_ ? 0.0 : particles.pressure[a];
 }
 

@@ -37,6 +37,7 @@ struct PressureReport {
   int unknowns = 0;
   int sweeps = 0;  // solves with the same matrix (1 + Laplacian-correction sweeps)
   double volume_drift = 0.0;  // the mix's volume by its packing, relative (VolumeCorrection)
+  double assembly_seconds = 0.0;  // of the solve's wall time: the rows and the solver's set-up
 };
 
 template <int D>
@@ -64,6 +65,11 @@ class PressureProjection {
   int classify_groups(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours);
   void assemble(const StepContext<D>& step, const VecArray<D>& u_star);
   void assemble_row(int a, const StepContext<D>& step, const VecArray<D>& u_star, int first_entry);
+  void set_entry(int entry, int column, double value) {
+    matrix_.innerIndexPtr()[entry] = column;
+    matrix_.valuePtr()[entry] = value;
+  }
+  void sort_row(int first, int last);
   void solve_sweeps(const StepContext<D>& step, const VecArray<D>& u_star, PressureReport& report);
 
   // Kernel-corrected gradient of the solved field (p, or the increment) at fluid particle a.
@@ -97,11 +103,12 @@ class PressureProjection {
   // on the free surface), volume and the weak tie to the previous pressure.
   void make_compatible(Eigen::VectorXd& rhs, int fluid_count);
   std::vector<int> closed_group_;
+  std::vector<int> group_;         // classify_groups' scratch, kept from step to step
+  std::vector<char> group_open_;
   bool any_closed_ = false;
   Eigen::VectorXd unknown_volume_, tie_rhs_;
   std::vector<double> group_sum_, group_volume_;
   Eigen::VectorXd field_;     // the solved field per fluid particle (p, or its increment)
-  std::vector<Eigen::Triplet<double>> triplets_;
   SparseMatrix matrix_;
   Eigen::VectorXd rhs_, base_rhs_, solution_, previous_;
   VecArray<D> truncation_;  // s_a per row

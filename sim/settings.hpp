@@ -151,6 +151,7 @@ struct SimulationSettings {
   double rest_speed = 0.0;
   double rest_duration = 0.2;
   double alpha1 = 0.1;        // CFL coefficient, paper eq. 12
+  double spray_coefficient = 1.0;  // dt <= c_s r0 / V_spray for spray (sim/spray.hpp); alpha1 = the paper's CFL on all
   double alpha2 = 0.1;        // viscous coefficient, paper eq. 12 (explicit viscosity only)
   // dt <= c sqrt(h / |g|): bounds the first steps from rest, and the steps of a mix at rest
   // (docs/code-notes.md, "The body-force limit's coefficient").

@@ -110,6 +110,7 @@ void Simulation<D>::fill_record(const StepReport& report) {
   record_.kinetic_energy = energy;
   record_.max_speed = std::sqrt(max_speed);
   record_.rms_speed = mass > 0.0 ? std::sqrt(2.0 * energy / mass) : 0.0;
+  record_.phases = report.phases;
   record_.ppe_iterations = report.pressure.iterations;
   record_.ppe_residual = report.pressure.residual;
   record_.volume_drift = report.pressure.volume_drift;

@@ -29,6 +29,7 @@ struct StepRecord {
   double inclusion_speed = 0.0;     // largest speed of a rigid inclusion's centre of mass
   double spilled_fraction = 0.0;    // mix mass that has left the domain (domain.outflow = spill) / the mix's mass at the start
   double wall_seconds = 0.0;
+  StepPhases phases;  // where this step's wall time went (sim/step_phases.hpp)
 };
 
 // Everything of the time loop besides the particles that the next step depends on: with the

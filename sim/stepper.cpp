@@ -7,6 +7,7 @@
 #include "sim/free_surface.hpp"
 #include "sim/rigid_inclusions.hpp"
 #include "sim/shifting.hpp"
+#include "sim/spray.hpp"
 #include "sim/wall_clearance.hpp"
 
 namespace fibresph {
@@ -42,7 +43,9 @@ void Stepper<D>::fibres_changed() {
 
 template <int D>
 void Stepper<D>::prepare() {
+  clock_.lap(phases_.other);
   neighbours_.build(particles_, settings_.domain, kernel_);
+  clock_.lap(phases_.neighbours);
   correction_.compute(neighbours_, volume_, settings_.gradient_correction);
   free_surface_count_ = mark_free_surface(correction_.position_divergence, particles_.fluid_count, settings_.surface_threshold(),
                                           settings_.free_surface_hysteresis, particles_.free_surface);
@@ -52,6 +55,7 @@ void Stepper<D>::prepare() {
     free_surface_count_ = static_cast<int>(
         std::count(particles_.free_surface.begin(), particles_.free_surface.begin() + particles_.fluid_count, open_surface));
   }
+  clock_.lap(phases_.surface);
 }
 
 template <int D>
@@ -95,30 +99,37 @@ void Stepper<D>::choose_pressure_gradient() {
 template <int D>
 StepReport Stepper<D>::step(double max_dt, double limit_scale) {
   StepReport report;
+  phases_ = StepPhases{};
+  clock_ = PhaseClock{};
   if (!pressure_initialised_) initialise_pressure();
   prepare();
   report.free_surface_count = free_surface_count_;
   // A Newtonian scene needs no velocity gradient, unless shifting carries velocities along.
   if (!settings_.rheology.is_newtonian() || (settings_.shifting && settings_.shifting_velocity_correction))
     update_rheology();
+  clock_.lap(phases_.rheology);
 
   const int n = particles_.fluid_count;
-  const double max_speed = n > 0 ? particles_.velocity.leftCols(n).colwise().norm().maxCoeff() : 0.0;
+  const FlowSpeeds speeds = flow_speeds(particles_, neighbours_);
   const double max_mu = n > 0 ? particles_.effective_viscosity.maxCoeff() : 0.0;
   choose_pressure_gradient();
-  report.limits = time_step(settings_, max_speed, max_mu, pressure_.symmetric_gradient() ? pressure_bound() : 0.0);
+  report.limits = time_step(settings_, speeds.bulk, max_mu, pressure_.symmetric_gradient() ? pressure_bound() : 0.0, speeds.spray);
   const double dt = landing_step(limit_scale * report.limits.dt, max_dt);
   report.dt = dt;
   viscous_.use_explicit(report.limits.explicit_viscosity);
 
+  clock_.lap(phases_.other);
   solve_step(dt, report);
   if (settings_.shifting) shift_particles(particles_, neighbours_, settings_, kernel_, volume_, gradient_, dt);
+  clock_.lap(phases_.shifting);
   keep_clear_of_walls(particles_, settings_.domain, neighbours_, settings_.r0, settings_.wall_clearance * settings_.r0, &cleared_);
   if (fibre_constraint_) hold_fibres(report);
   if (!inclusion_members_.empty()) {
     restore_inclusion_shapes(particles_, settings_.domain, inclusion_members_);
     report.inclusion_speed = max_inclusion_speed(particles_, inclusion_members_);
   }
+  clock_.lap(phases_.other);
+  report.phases = phases_;
   return report;
 }
 
@@ -168,6 +179,7 @@ template <int D>
 void Stepper<D>::project_and_move(double dt, StepReport& report, bool again) {
   const int n = particles_.fluid_count;
   const StepContext<D> step = context(dt);
+  clock_.lap(phases_.other);
   report.viscous = again ? viscous_.predict_again(step, u_star_, gradient_) : viscous_.predict(step, u_star_, gradient_);
   if (settings_.pressure_steps.carries_pressure && !settings_.pressure_steps.solves_increment) {
     // The PPE projects the velocity without the carried -dt / rho grad p_n, for the whole p_n+1.
@@ -175,7 +187,12 @@ void Stepper<D>::project_and_move(double dt, StepReport& report, bool again) {
     for (int a = 0; a < n; ++a)
       u_star_.col(a) += dt / particles_.density[a] * particles_.pressure_gradient.col(a);
   }
+  clock_.lap(phases_.viscous);
   report.pressure = pressure_.solve(step, u_star_, settings_.incremental_pressure());
+  double ppe = 0.0;
+  clock_.lap(ppe);
+  phases_.ppe_assembly += report.pressure.assembly_seconds;
+  phases_.ppe_solve += ppe - report.pressure.assembly_seconds;
   pressure_.correct(step, u_star_);
   if (!inclusion_members_.empty()) make_inclusion_velocities_rigid(particles_, settings_.domain, inclusion_members_);
 #pragma omp parallel for schedule(static)
@@ -183,6 +200,7 @@ void Stepper<D>::project_and_move(double dt, StepReport& report, bool again) {
     particles_.position.col(a) += dt * particles_.velocity.col(a);
     settings_.domain.wrap(particles_.position.col(a));
   }
+  clock_.lap(phases_.corrector);
 }
 
 template <int D>

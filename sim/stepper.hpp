@@ -15,6 +15,7 @@
 #include "sim/rigid_inclusions.hpp"
 #include "sim/settings.hpp"
 #include "sim/step_context.hpp"
+#include "sim/step_phases.hpp"
 #include "sim/time_step.hpp"
 #include "sim/viscosity.hpp"
 #include "sim/walls.hpp"
@@ -31,6 +32,7 @@ struct StepReport {
   double fibre_length_error = 0; // largest |L - L0| / L0 after the constraint
   int fibre_wall_contacts = 0;   // fibres moved out of a wall along their length
   double inclusion_speed = 0;    // largest speed of a rigid inclusion's centre of mass after the step
+  StepPhases phases;             // where the step's wall time went
 };
 
 template <int D>
@@ -74,7 +76,7 @@ class Stepper {
   StepContext<D> context(double dt) { return {particles_, neighbours_, correction_, walls_, volume_, dt}; }
 
  private:
-  void prepare();          // neighbours, correction, free surface
+  void prepare();          // neighbours, correction, free surface (timed into phases_)
   // Before the first step: the pressure of the initial state (a full projection of u_0 + dt times
   // the body forces, sim/body_force.hpp, that moves nothing), so that a scheme that carries the
   // pressure starts from a balanced predictor, heavy fibre ends and inclusions included.
@@ -112,6 +114,8 @@ class Stepper {
   WallLayerGrid<D> wall_layer_;             // for fibre-wall contact
   std::vector<char> cleared_;               // mix particles moved out to the clearance this step
   std::vector<std::vector<int>> inclusion_members_;  // each rigid inclusion's particles
+  StepPhases phases_;  // this step's, so far
+  PhaseClock clock_;
 };
 
 }  // namespace fibresph

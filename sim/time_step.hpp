@@ -1,7 +1,8 @@
 #pragma once
 // Time-step size, paper eq. 12: dt = min(alpha1 r0 / V_max, alpha2 r0^2 rho / mu), the viscous
 // limit only for explicit viscosity, plus the usual body-force limit c sqrt(h / |g|) (../shared/reference/VALIDATION.md
-// section 7), which bounds the first steps of a flow that starts from rest.
+// section 7), which bounds the first steps of a flow that starts from rest. V_max is the bulk's:
+// spray (sim/spray.hpp) has its own, looser bound c_s r0 / V_spray.
 //
 // With the symmetric pressure gradient of the corrector, -1/rho sum V_b (p_a + p_b) grad W, one more
 // (max_pressure > 0 in time_step only for a step that takes it):
@@ -20,7 +21,8 @@
 namespace fibresph {
 
 struct TimeStepLimits {
-  double cfl = std::numeric_limits<double>::infinity();
+  double cfl = std::numeric_limits<double>::infinity();    // eq. 12 on the bulk
+  double spray = std::numeric_limits<double>::infinity();  // c_s r0 / V_spray (sim/spray.hpp)
   double viscous = std::numeric_limits<double>::infinity();
   double force = std::numeric_limits<double>::infinity();
   double pressure = std::numeric_limits<double>::infinity();  // the symmetric gradient's wave bound
@@ -30,7 +32,7 @@ struct TimeStepLimits {
 
 template <int D>
 TimeStepLimits time_step(const SimulationSettings<D>& s, double max_speed, double max_viscosity,
-                         double max_pressure) {
+                         double max_pressure, double max_spray_speed = 0.0) {
   TimeStepLimits limits;
   if (s.viscosity_scheme != ViscosityScheme::implicit && max_viscosity > 0.0)
     limits.viscous = s.alpha2 * s.r0 * s.r0 * s.density / max_viscosity;
@@ -41,11 +43,12 @@ TimeStepLimits time_step(const SimulationSettings<D>& s, double max_speed, doubl
     return limits;
   }
   if (max_speed > 0.0) limits.cfl = s.alpha1 * s.r0 / max_speed;
+  if (max_spray_speed > 0.0) limits.spray = s.spray_coefficient * s.r0 / max_spray_speed;
   const double g = s.gravity.norm();
   if (g > 0.0) limits.force = s.force_coefficient * std::sqrt(s.h() / g);
   if (max_pressure > 0.0)  // the caller passes 0 unless the step takes the symmetric gradient
     limits.pressure = s.pressure_coefficient * s.h() / std::sqrt(2.0 * max_pressure / s.density);
-  limits.dt = std::min({limits.cfl, limits.force, limits.pressure});
+  limits.dt = std::min({limits.cfl, limits.spray, limits.force, limits.pressure});
   if (s.max_dt > 0.0) limits.dt = std::min(limits.dt, s.max_dt);
   if (!std::isfinite(limits.dt)) limits.dt = s.output_interval;  // nothing moves and nothing pulls
   if (s.viscosity_scheme == ViscosityScheme::explicit_) {
