@@ -609,6 +609,10 @@ void fill_pressure_defaults(json& s) {
   const bool carried = steps.carries_pressure && !steps.solves_increment;
   if (p["gradient"] == "auto") p["gradient"] = carried ? "adaptive" : "symmetric";
   if (!p.contains("volume_relaxation")) p["volume_relaxation"] = carried ? 0.01 : 0.0;
+  if (!p.contains("laplacian_correction_speed")) {
+    const bool penalty = s.contains("fibres") && s["fibres"].is_object() && s["fibres"].value("constraint", "") == "penalty";
+    p["laplacian_correction_speed"] = penalty ? 0.0 : 0.01;
+  }
 }
 
 // Each wall is known by its name (a wall condition, a gate, a wall table row), so no two walls may

@@ -376,7 +376,7 @@ std::vector<KeySpec> viscosity_keys() {
 std::vector<KeySpec> pressure_keys() {
   const auto solvers = linear_solver_names();
   return {
-      choice("pressure.solver", "cg_ichol", solvers, "Linear solver of the pressure Poisson equation."),
+      choice("pressure.solver", "auto", solvers, "Linear solver of the pressure Poisson equation: auto takes cg_ichol below 1000 unknowns and hypre's multigrid-preconditioned CG (amg_pcg) from there on, whose iterations stay near constant as N grows."),
       positive("pressure.tolerance", 1e-8, "-", "Relative residual of the PPE solve.", 1e-2),
       integer("pressure.max_iterations", 2000, 1, 1000000, "Iteration limit of a Krylov PPE solve."),
       pressure_scheme_key(),
@@ -391,6 +391,7 @@ std::vector<KeySpec> pressure_keys() {
               "With the symmetric gradient, negative pressure counts as zero in the corrector wherever the mix has a free surface (it cannot pull on itself; the tension of an impact would collapse particles). Closed regions are left alone."),
       boolean("pressure.laplacian_correction", true,
               "Deferred correction making the PPE exact for linear pressure at the free surface."),
+      derived_number("pressure.laplacian_correction_speed", "m/s", "The correction's sweeps run only in steps whose mix has a free surface and an rms speed sqrt(2 E_k / M) below this: a free surface at rest, where they make the hydrostatic pressure exact. In flow they cost up to 20 PPE solves a step for little accuracy (the peers' dam break: front arrival 1.66 % off with them, 1.99 % without, at 3969 particles, in a fifth of the time). 0 = in every step. Default 0.01 m/s, and 0 with fibres.constraint = penalty: the paper's penalty loop lost its fibres at 0.44 s in the coarse cut-out casting without the sweeps in flow (docs/benchmarks.md, \"Issue 25, first steps\").", 0.0),
       integer("pressure.laplacian_sweeps", 20, 0, 1000, "Most correction sweeps per step."),
       positive("pressure.laplacian_tolerance", 1e-6, "-", "Relative pressure change that ends the sweeps."),
       number("pressure.free_surface_threshold", 0.0, "-",

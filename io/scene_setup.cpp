@@ -70,6 +70,7 @@ void read_pressure_and_shifting(const json& s, SimulationSettings<D>& c) {
   c.calm_speed = p["calm_speed"];
   c.clamp_tension = p["clamp_tension"];
   c.laplacian_correction = p["laplacian_correction"];
+  c.laplacian_correction_speed = p["laplacian_correction_speed"];
   c.laplacian_sweeps = p["laplacian_sweeps"];
   c.laplacian_tolerance = p["laplacian_tolerance"];
   c.free_surface_threshold = p["free_surface_threshold"];

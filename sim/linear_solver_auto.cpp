@@ -3,7 +3,8 @@
 // once it is large enough. IC-CG's iterations grow as N^0.4 and its cost per step as N^1.4-1.8,
 // while AMG-PCG's stay near constant but its set-up costs about ten V-cycles: on the PPE of the
 // peers' dam break AMG-PCG took 30 iterations a step against IC-CG's 96 at 961 unknowns and was
-// faster, and on the 422-particle casting IC-CG was (docs/benchmarks.md, "The default solver").
+// faster, and on the 422-particle casting IC-CG was (docs/benchmarks.md, the session-8 tables and
+// "Issue 25, first steps").
 #include "sim/linear_solver.hpp"
 
 namespace fibresph {

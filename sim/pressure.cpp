@@ -16,7 +16,8 @@ PressureProjection<D>::PressureProjection(const SimulationSettings<D>& settings)
       laplacian_(Kernel<D>(settings.kernel, settings.h()), settings.r0),
       solver_(make_linear_solver(settings.pressure_solver)),
       volume_correction_(Kernel<D>(settings.kernel, settings.h()), settings.r0, settings.volume_relaxation),
-      symmetric_(settings.symmetric_pressure_gradient()) {}
+      symmetric_(settings.symmetric_pressure_gradient()),
+      laplacian_correction_(settings.laplacian_correction) {}
 
 template <int D>
 template <class PairTerm>
@@ -238,7 +239,7 @@ void PressureProjection<D>::solve_sweeps(const StepContext<D>& step, const VecAr
   const int n = step.fluid_count();
   const auto& dirichlet = step.particles.free_surface;
   rhs_ = base_rhs_;
-  const int sweeps = report.unknowns == 0 ? 0 : settings_.laplacian_correction ? 1 + settings_.laplacian_sweeps : 1;
+  const int sweeps = report.unknowns == 0 ? 0 : laplacian_correction_ ? 1 + settings_.laplacian_sweeps : 1;
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     if (sweep > 0) {
 #pragma omp parallel for schedule(static)

@@ -53,6 +53,9 @@ class PressureProjection {
   // particles.pressure_gradient updated to grad p_n+1.
   // Whether correct() takes the symmetric gradient (settings; the adaptive form sets it per step).
   void use_symmetric_gradient(bool symmetric) { symmetric_ = symmetric; }
+  // Whether this step's solve takes the deferred Laplacian correction's sweeps (Stepper decides:
+  // pressure.laplacian_correction_speed).
+  void use_laplacian_correction(bool on) { laplacian_correction_ = on; }
   bool symmetric_gradient() const { return symmetric_; }
 
   void correct(const StepContext<D>& step, const VecArray<D>& u_star);
@@ -103,6 +106,7 @@ class PressureProjection {
   // on the free surface), volume and the weak tie to the previous pressure.
   void make_compatible(Eigen::VectorXd& rhs, int fluid_count);
   std::vector<int> closed_group_;
+  bool laplacian_correction_ = false;
   std::vector<int> group_;         // classify_groups' scratch, kept from step to step
   std::vector<char> group_open_;
   bool any_closed_ = false;

@@ -97,7 +97,7 @@ struct SimulationSettings {
   std::string yield_formulation = "regularised";
   OptionValues yield_parameters;
 
-  LinearSolverSettings pressure_solver{"cg_ichol", 1e-8, 2000};
+  LinearSolverSettings pressure_solver{"auto", 1e-8, 2000};
   std::string pressure_scheme = "plain";  // a registered scheme (sim/pressure_scheme.hpp)
   PressureSchemeSteps pressure_steps;      // what that scheme does in a step (its entry's)
   PressureGradient pressure_gradient = PressureGradient::symmetric;
@@ -111,6 +111,9 @@ struct SimulationSettings {
   // Deferred correction that makes the PPE Laplacian exact for linear pressure fields where the
   // support is truncated (free surface): sweeps of the same SPD matrix, see pressure.hpp.
   bool laplacian_correction = true;
+  // The sweeps run only in a step whose mix has a free surface and an rms speed below this (a
+  // free surface at rest); 0 = in every step.
+  double laplacian_correction_speed = 0.01;
   int laplacian_sweeps = 20;
   double laplacian_tolerance = 1e-6;  // relative change of p between sweeps
   double max_speed = 0.0;  // a fluid particle faster than this ends the run as unstable; 0 = no limit

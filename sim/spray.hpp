@@ -5,7 +5,7 @@
 // keeps a particle's move per step small against its neighbours' spacing, has nothing to protect
 // there. In a dam break the jet thrown up the far wall breaks into such drops at up to twice the
 // bulk's speed, and with the CFL on them the number of steps follows a few drops (docs/benchmarks.md,
-// "Spray and the CFL bound"). Their own bound (time.spray_coefficient c_s, dt <= c_s r0 / V_spray)
+// "Issue 25, first steps"). Their own bound (time.spray_coefficient c_s, dt <= c_s r0 / V_spray)
 // keeps each drop's move shorter than the support: a drop closing on the bulk or a wall is within
 // reach of it for at least one step before it could arrive. Fibre ends and inclusion members are
 // never spray: a constraint or a rigid body ties them to particles beyond the support.

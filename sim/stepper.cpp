@@ -84,16 +84,33 @@ void Stepper<D>::initialise_pressure() {
 }
 
 template <int D>
-void Stepper<D>::choose_pressure_gradient() {
-  if (!settings_.adaptive_pressure_gradient()) return;
+double Stepper<D>::rms_speed() const {
   const int n = particles_.fluid_count;
-  double sum = 0.0;
-  for (int a = 0; a < n; ++a) sum += particles_.mass[a] * particles_.velocity.col(a).squaredNorm();
-  const double mass = n > 0 ? particles_.mass.head(n).sum() : 1.0;
-  const double rms = std::sqrt(sum / mass);
+  double sum = 0.0, mass = 0.0;  // in particle order: the same sum at any thread count
+  for (int a = 0; a < n; ++a) {
+    sum += particles_.mass[a] * particles_.velocity.col(a).squaredNorm();
+    mass += particles_.mass[a];
+  }
+  return mass > 0.0 ? std::sqrt(sum / mass) : 0.0;
+}
+
+template <int D>
+void Stepper<D>::choose_pressure_gradient(double rms) {
+  if (!settings_.adaptive_pressure_gradient()) return;
   if (symmetric_gradient_ && rms < settings_.calm_speed) symmetric_gradient_ = false;
   if (!symmetric_gradient_ && rms > 3.0 * settings_.calm_speed) symmetric_gradient_ = true;
   set_symmetric_gradient(symmetric_gradient_);
+}
+
+// The deferred Laplacian correction makes the PPE exact for a linear pressure at a free surface:
+// a free surface at rest, where the hydrostatic pressure must come out exact. In flow its sweeps
+// cost up to 20 solves a step for little accuracy (docs/benchmarks.md, "Issue 25, first
+// steps"), so by default they run only where the mix is calm and has a free surface.
+template <int D>
+void Stepper<D>::choose_laplacian_correction(double rms) {
+  const double below = settings_.laplacian_correction_speed;
+  pressure_.use_laplacian_correction(settings_.laplacian_correction &&
+                                     (below == 0.0 || (free_surface_count_ > 0 && rms < below)));
 }
 
 template <int D>
@@ -112,7 +129,9 @@ StepReport Stepper<D>::step(double max_dt, double limit_scale) {
   const int n = particles_.fluid_count;
   const FlowSpeeds speeds = flow_speeds(particles_, neighbours_);
   const double max_mu = n > 0 ? particles_.effective_viscosity.maxCoeff() : 0.0;
-  choose_pressure_gradient();
+  const double rms = rms_speed();
+  choose_pressure_gradient(rms);
+  choose_laplacian_correction(rms);
   report.limits = time_step(settings_, speeds.bulk, max_mu, pressure_.symmetric_gradient() ? pressure_bound() : 0.0, speeds.spray);
   const double dt = landing_step(limit_scale * report.limits.dt, max_dt);
   report.dt = dt;

@@ -86,7 +86,10 @@ class Stepper {
   // (docs/validation.md): the corrected gradient, exact at rest, where the mix is calm (rms speed
   // below pressure.calm_speed), the symmetric one, whose pair forces hold violent flow together,
   // from three times that speed (docs/code-notes.md, "The adaptive gradient").
-  void choose_pressure_gradient();
+  void choose_pressure_gradient(double rms);
+  // pressure.laplacian_correction_speed: the correction's sweeps only at a calm free surface.
+  void choose_laplacian_correction(double rms);
+  double rms_speed() const;  // sqrt(sum m u^2 / sum m) of the fluid particles
   // Eqs. 5, 6, 9, 10 and 11: predictor, PPE, corrector, position update.
   // again: a repeat for the fibre constraint (sim/viscosity predict_again: the viscosity of the first solve).
   void project_and_move(double dt, StepReport& report, bool again = false);
