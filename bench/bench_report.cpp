@@ -50,6 +50,14 @@ void print_header() {
   std::fflush(stdout);
 }
 
+namespace {
+// The note column: the case's note, then the step profile.
+std::string note_cell(const Measurement& m) {
+  if (m.profile.empty()) return m.note;
+  return m.note + (m.note.empty() ? "" : "; ") + "step: " + m.profile;
+}
+}  // namespace
+
 void print_row(const Measurement& m) {
   std::printf("%-15s %-17s %-17s %3d %9d %10s %9.3g %11s %10.3g %7.1f %7.1f %8.0f %11s %11s%s\n", m.case_name.c_str(),
               m.variant.c_str(), m.level.c_str(), m.threads, m.particles, steps_text(m).c_str(), m.mean_dt,
@@ -211,8 +219,7 @@ std::string markdown(const Case& c, const std::vector<Measurement>& rows, const 
        << format("%.3g", m->particle_steps_per_second) << " | " << format("%.1f", m->ppe_iterations_per_step) << " | "
        << format("%.1f", m->viscous_iterations_per_step) << " | " << (std::isnan(m->peak_memory_mb) ? "-" : format("%.0f", m->peak_memory_mb))
        << " | " << (m->reference ? "reference" : percent(m->error)) << " | " << (m->reference ? "-" : percent(m->error2))
-       << " | " << m->note << (m->note.empty() || m->profile.empty() ? "" : "; ")
-       << (m->profile.empty() ? "" : "step: " + m->profile) << " |\n";
+       << " | " << note_cell(*m) << " |\n";
   // Thread speed-up: the same variant and level at the fewest and the most threads.
   std::map<std::pair<std::string, std::string>, std::map<int, double>> walls;
   for (const Measurement* m : mine)
