@@ -697,6 +697,9 @@ std::vector<Variant> peer_variants(const std::vector<std::string>& one_sweep) {
       // every particle): what the spray's own bound saves, and what it costs in error.
       {"amg_one_sweep_alpha0.3_cfl_on_spray", joined(one_sweep, {"time.alpha1=0.3", "time.spray_coefficient=0.3"})},
       {"amg_one_sweep_alpha0.4", joined(one_sweep, {"time.alpha1=0.4"})},
+      // The PPE's tolerance, 1e-8 by default, a hundred times looser.
+      {"amg_pcg_tol1e-6", {"pressure.solver=amg_pcg", "pressure.tolerance=1e-6"}},
+      {"amg_one_sweep_alpha0.3_tol1e-6", joined(one_sweep, {"time.alpha1=0.3", "pressure.tolerance=1e-6"})},
       {"cholmod", {"pressure.solver=cholmod"}, false, corrected_finest}};
 }
 

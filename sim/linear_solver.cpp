@@ -12,7 +12,6 @@ const std::vector<std::pair<std::string, LinearSolverFactory>>& registry() {
       {"cg_ichol", make_cg_ichol_solver},
       {"cg_jacobi", make_cg_jacobi_solver},
       {"amg_pcg", make_amg_pcg_solver},
-      {"auto", make_auto_solver},
   };
   return solvers;
 }

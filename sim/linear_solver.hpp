@@ -34,10 +34,7 @@ class LinearSolver {
   // Whether a matrix given to compute must have each column's entries in row order, as Eigen's
   // and CHOLMOD's factorisations assume. hypre's IJ interface takes them in any order, so a
   // matrix written in the neighbour search's order may skip the sort.
-  virtual bool needs_sorted_entries(long rows) const {
-    (void)rows;
-    return true;
-  }
+  virtual bool needs_sorted_entries() const { return true; }
   // Solves with the last computed matrix, as often as needed; x holds the initial guess on entry
   // (warm start for Krylov methods) and the solution on exit.
   virtual SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
@@ -53,7 +50,6 @@ std::unique_ptr<LinearSolver> make_cholmod_solver(const LinearSolverSettings& se
 std::unique_ptr<LinearSolver> make_cg_ichol_solver(const LinearSolverSettings& settings);
 std::unique_ptr<LinearSolver> make_cg_jacobi_solver(const LinearSolverSettings& settings);
 std::unique_ptr<LinearSolver> make_amg_pcg_solver(const LinearSolverSettings& settings);  // hypre BoomerAMG
-std::unique_ptr<LinearSolver> make_auto_solver(const LinearSolverSettings& settings);     // by size: cg_ichol, amg_pcg
 
 double relative_residual(const SparseMatrix& a, const Eigen::VectorXd& b, const Eigen::VectorXd& x);
 

@@ -26,6 +26,11 @@ void start_hypre() {
     int initialised = 0;
     MPI_Initialized(&initialised);
     if (!initialised) {
+      // PMIx's shared-memory store makes segment files under the session directory: under a
+      // file-size limit (ulimit -f, as a full disk is simulated in the tests) or without room
+      // there, MPI_Init fails and the run ends with SIGXFSZ before it starts. A single process
+      // needs no shared store; the hash store keeps it in memory. A user's setting wins.
+      setenv("PMIX_MCA_gds", "hash", 0);
       MPI_Init(nullptr, nullptr);
       std::atexit([] {
         int finalised = 0;
@@ -59,7 +64,7 @@ class HypreAmgPcgSolver final : public LinearSolver {
 
   bool compute(const SparseMatrix& a) override { return build(a, false); }
   bool compute_same_unknowns(const SparseMatrix& a) override { return build(a, true); }
-  bool needs_sorted_entries(long) const override { return false; }
+  bool needs_sorted_entries() const override { return false; }
 
   SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
     SolveReport report;
@@ -149,7 +154,15 @@ class HypreAmgPcgSolver final : public LinearSolver {
     HYPRE_BoomerAMGSetPMaxElmts(amg_, 4);
     HYPRE_BoomerAMGSetRelaxType(amg_, 8);     // l1-symmetric Gauss-Seidel keeps the cycle SPD for CG
     HYPRE_BoomerAMGSetStrongThreshold(amg_, 0.25);
-    if (settings_.unknowns_per_particle > 1) {
+    if (settings_.unknowns_per_particle == 1) {
+      // The PPE: l1 Gauss-Seidel forward on the way down and backward on the way up, the cycle
+      // still symmetric, at half the symmetric sweep's work on each level: 7.4 PCG iterations a
+      // step against 5.8, 7 % less time a step on the peers' dam break (docs/benchmarks.md,
+      // "Issue 25, first steps"). Aggressive coarsening, a larger strength threshold and fewer
+      // interpolation entries each cost more than they saved there.
+      HYPRE_BoomerAMGSetCycleRelaxType(amg_, 13, 1);
+      HYPRE_BoomerAMGSetCycleRelaxType(amg_, 14, 2);
+    } else {
       // The viscous system: one level of aggressive coarsening, PMIS. A sparser hierarchy, cheaper
       // to build and to cycle, for a few more CG iterations: faster for the viscous system at every
       // casting resolution measured, slower for the PPE at every size, which keeps HMIS

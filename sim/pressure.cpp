@@ -151,7 +151,7 @@ void PressureProjection<D>::assemble(const StepContext<D>& step, const VecArray<
   base_rhs_.resize(n);
   solution_.resize(n);
   truncation_.resize(D, n);
-  const bool sort = solver_->needs_sorted_entries(n);
+  const bool sort = solver_->needs_sorted_entries();
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     assemble_row(a, step, u_star, start[a]);

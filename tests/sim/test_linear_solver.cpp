@@ -1,4 +1,4 @@
-// Every linear solver of the registry (cholmod, cg_ichol, cg_jacobi, amg_pcg, auto) on the kind of
+// Every linear solver of the registry (cholmod, cg_ichol, cg_jacobi, amg_pcg) on the kind of
 // system the PPE gives (and, below, the implicit viscous system's): a 2D SPH-like Laplacian (all neighbours within 2h = 2.6 dx, ~21 non-zeros
 // a row) with a Dirichlet layer along one side, symmetric positive definite.
 #include <gtest/gtest.h>
@@ -147,37 +147,13 @@ TEST_P(EveryIterativeSolver, ATooSmallIterationLimitIsReportedAsNotConverged) {
 
 TEST(LinearSolvers, AnUnknownNameIsRefused) {
   EXPECT_THROW(make_linear_solver({"gmres_magic", 1e-8, 10}), std::invalid_argument);
-  EXPECT_EQ(linear_solver_names().size(), 5u);
-}
-
-// auto: IC-CG below 1000 rows, AMG-PCG from there on, chosen at each compute; the same solver
-// object serves a system that grows past the size (a casting that fills), and only IC-CG needs
-// the entries sorted. The iteration counts tell the two apart: AMG-PCG's stay near ten, IC-CG's
-// grow with the side.
-TEST(LinearSolvers, AutoTakesMultigridFromAThousandRows) {
-  auto solver = make_linear_solver({"auto", 1e-10, 5000});
-  auto cg_ichol = make_linear_solver({"cg_ichol", 1e-10, 5000});
-  auto amg = make_linear_solver({"amg_pcg", 1e-10, 5000});
-  EXPECT_TRUE(solver->needs_sorted_entries(999));
-  EXPECT_FALSE(solver->needs_sorted_entries(1000));
-  for (int side : {30, 60}) {
-    const SparseMatrix a = sph_laplacian(side);
-    const Eigen::VectorXd b = Eigen::VectorXd::Ones(a.rows());
-    auto& same = side == 30 ? cg_ichol : amg;
-    ASSERT_TRUE(solver->compute_same_unknowns(a));
-    ASSERT_TRUE(same->compute(a));
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(a.rows()), y = x;
-    const SolveReport chosen = solver->solve(b, x), expected = same->solve(b, y);
-    EXPECT_TRUE(chosen.converged);
-    EXPECT_EQ(chosen.iterations, expected.iterations) << side * side << " rows";
-    EXPECT_LE((x - y).cwiseAbs().maxCoeff(), 1e-12 * y.cwiseAbs().maxCoeff());
-  }
+  EXPECT_EQ(linear_solver_names().size(), 4u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, EverySolver, ::testing::ValuesIn(linear_solver_names()),
                          [](const auto& info) { return info.param; });
 // A direct solve has no iteration limit.
-INSTANTIATE_TEST_SUITE_P(Registry, EveryIterativeSolver, ::testing::Values("cg_ichol", "cg_jacobi", "amg_pcg", "auto"),
+INSTANTIATE_TEST_SUITE_P(Registry, EveryIterativeSolver, ::testing::Values("cg_ichol", "cg_jacobi", "amg_pcg"),
                          [](const auto& info) { return info.param; });
 
 }  // namespace
