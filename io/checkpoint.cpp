@@ -98,6 +98,15 @@ class Reader {
   std::size_t at_ = 0;
 };
 
+void put_preconditioner(Writer& w, const KeptPreconditioner& kept) {
+  w.put_vector(kept.row_start);
+  w.put_vector(kept.column);
+  w.put_vector(kept.value);
+  w.put_vector(kept.fresh_iterations);
+  w.put<std::int32_t>(kept.extra_iterations);
+  w.put<std::uint8_t>(kept.stale);
+}
+
 std::uint32_t crc_of(const std::string& bytes) {
   uLong crc = crc32(0L, Z_NULL, 0);
   std::size_t at = 0;
@@ -127,6 +136,8 @@ void write_checkpoint(const fs::path& path, const std::string& scene_name, const
   w.put(s.spilled_mass);
   w.put(s.start_mass);
   w.put(s.wall_seconds);
+  put_preconditioner(w, s.pressure_preconditioner);
+  put_preconditioner(w, s.viscous_preconditioner);
   w.put<std::int64_t>(p.fluid_count);
   for_each_field(
       [&](const FieldInfo& field, const auto& array) {
@@ -184,6 +195,28 @@ std::string checked_payload(const fs::path& path, int run_dimension) {
   return payload;
 }
 
+// A kept preconditioner's matrix goes to hypre as it is: its rows must be whole and its columns
+// in range, or the resumed run would read past its arrays.
+void get_preconditioner(Reader& r, KeptPreconditioner& kept) {
+  r.get_vector(kept.row_start);
+  r.get_vector(kept.column);
+  r.get_vector(kept.value);
+  r.get_vector(kept.fresh_iterations);
+  kept.extra_iterations = r.get<std::int32_t>();
+  kept.stale = r.get<std::uint8_t>() != 0;
+  if (kept.empty()) {
+    if (!kept.column.empty() || !kept.value.empty()) r.fail("a kept preconditioner's matrix without rows");
+    return;
+  }
+  const int n = kept.rows();
+  const auto& start = kept.row_start;
+  bool whole = start.front() == 0 && static_cast<std::size_t>(start.back()) == kept.column.size() &&
+               kept.column.size() == kept.value.size();
+  for (int row = 0; whole && row < n; ++row) whole = start[row] <= start[row + 1];
+  for (int column : kept.column) whole = whole && column >= 0 && column < n;
+  if (!whole) r.fail("a kept preconditioner's matrix is not a whole " + std::to_string(n) + "-row matrix");
+}
+
 void read_state(Reader& r, SimulationState& s) {
   s.time = r.get<double>();
   s.step = r.get<std::int64_t>();
@@ -198,6 +231,8 @@ void read_state(Reader& r, SimulationState& s) {
   s.spilled_mass = r.get<double>();
   s.start_mass = r.get<double>();
   s.wall_seconds = r.get<double>();
+  get_preconditioner(r, s.pressure_preconditioner);
+  get_preconditioner(r, s.viscous_preconditioner);
 }
 
 template <int D>

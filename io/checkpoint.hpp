@@ -1,8 +1,9 @@
 #pragma once
 // Binary checkpoints of a running simulation (DIR/checkpoint/), from which `fibresph resume`
 // continues exactly as the run would have gone on: the whole particle set and the time loop's
-// state (sim/simulation.hpp SimulationState). Not the solvers' state: amg_pcg's kept multigrid
-// hierarchy is built afresh, so such a run resumes to the solver tolerance. A checkpoint is written atomically and carries a
+// state (sim/simulation.hpp SimulationState), amg_pcg's kept multigrid hierarchies included (as the
+// matrices they were built for, sim/linear_solver.hpp KeptPreconditioner), so that the resumed
+// run's solves go as the uninterrupted run's, bit for bit. A checkpoint is written atomically and carries a
 // format version and a CRC-32 of its contents, so that a truncated, corrupted or foreign file is
 // refused with the reason, and the previous good checkpoint is used instead.
 #include <filesystem>
@@ -19,7 +20,8 @@ class CheckpointError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-constexpr unsigned checkpoint_format_version = 5;  // 4: rigid inclusions; 5: the yield stress multiplier
+// 4: rigid inclusions; 5: the yield stress multiplier; 6: the solvers' kept preconditioners
+constexpr unsigned checkpoint_format_version = 6;
 
 template <int D>
 struct Checkpoint {

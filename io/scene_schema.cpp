@@ -376,7 +376,7 @@ std::vector<KeySpec> viscosity_keys() {
 std::vector<KeySpec> pressure_keys() {
   const auto solvers = linear_solver_names();
   return {
-      choice("pressure.solver", "cg_ichol", solvers, "Linear solver of the pressure Poisson equation. amg_pcg (hypre's multigrid-preconditioned CG, whose iterations stay near constant as N grows) is the fastest from 225 unknowns on, but it keeps its hierarchy from step to step, and a run resumed from a checkpoint starts without it, so it goes on within the solver's tolerance rather than bit for bit (docs/benchmarks.md, \"Issue 25, first steps\")."),
+      choice("pressure.solver", "amg_pcg", solvers, "Linear solver of the pressure Poisson equation. amg_pcg (hypre's multigrid-preconditioned CG, whose iterations stay near constant as N grows) is the fastest at every size measured, from 225 unknowns on; it keeps its hierarchy from step to step, and a checkpoint carries it, so a resumed run goes on bit for bit (docs/benchmarks.md, \"Issue 25: amg_pcg by default\"). cg_ichol's cost grows as N^1.5."),
       positive("pressure.tolerance", 1e-8, "-", "Relative residual of the PPE solve.", 1e-2),
       integer("pressure.max_iterations", 2000, 1, 1000000, "Iteration limit of a Krylov PPE solve."),
       pressure_scheme_key(),

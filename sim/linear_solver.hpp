@@ -14,6 +14,22 @@ namespace fibresph {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
+// What a Krylov solver keeps from one compute to the next: a preconditioner built for an earlier
+// matrix, with its record of how well it still does (amg_pcg's kept multigrid hierarchy). Held
+// as the matrix it was built for, rows in the solver's own entry order, so that a checkpoint can
+// carry it and a resumed run rebuilds the very same preconditioner: its next solves then go as
+// the uninterrupted run's do, bit for bit. Empty when nothing is kept.
+struct KeptPreconditioner {
+  std::vector<int> row_start;  // n + 1 offsets into column and value
+  std::vector<int> column;
+  std::vector<double> value;
+  std::vector<int> fresh_iterations;  // of the solves right after the build, in order
+  int extra_iterations = 0;           // taken since, beyond those
+  bool stale = false;                 // to be rebuilt at the next compute
+  bool empty() const { return row_start.empty(); }
+  int rows() const { return empty() ? 0 : static_cast<int>(row_start.size()) - 1; }
+};
+
 struct SolveReport {
   int iterations = 0;    // 1 for a direct solve
   double residual = 0.0; // relative residual |Ax - b| / |b|
@@ -35,6 +51,11 @@ class LinearSolver {
   // and CHOLMOD's factorisations assume. hypre's IJ interface takes them in any order, so a
   // matrix written in the neighbour search's order may skip the sort.
   virtual bool needs_sorted_entries() const { return true; }
+  // The preconditioner kept for the next compute_same_unknowns (empty: none, or a solver that
+  // keeps nothing between computes), and its restoration in a new solver, before its first
+  // compute (a resumed run).
+  virtual KeptPreconditioner kept_preconditioner() const { return {}; }
+  virtual void restore_preconditioner(const KeptPreconditioner&) {}
   // Solves with the last computed matrix, as often as needed; x holds the initial guess on entry
   // (warm start for Krylov methods) and the solution on exit.
   virtual SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;

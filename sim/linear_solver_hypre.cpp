@@ -65,6 +65,8 @@ class HypreAmgPcgSolver final : public LinearSolver {
   bool compute(const SparseMatrix& a) override { return build(a, false); }
   bool compute_same_unknowns(const SparseMatrix& a) override { return build(a, true); }
   bool needs_sorted_entries() const override { return false; }
+  KeptPreconditioner kept_preconditioner() const override;
+  void restore_preconditioner(const KeptPreconditioner& kept) override;
 
   SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
     SolveReport report;
@@ -115,24 +117,9 @@ class HypreAmgPcgSolver final : public LinearSolver {
     if (n != n_) destroy_vectors();
     n_ = n;
     if (n_ == 0) return true;
-    if (!b_) {
-      b_ = make_vector();
-      x_ = make_vector();
-      rows_.resize(n_);
-      for (HYPRE_BigInt r = 0; r < n_; ++r) rows_[r] = r;
-    }
+    make_vectors();
     // The matrix is symmetric: its compressed columns are its rows.
-    HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n_ - 1, 0, n_ - 1, &ij_matrix_);
-    HYPRE_IJMatrixSetObjectType(ij_matrix_, HYPRE_PARCSR);
-    sizes_.resize(n_);
-    for (HYPRE_BigInt r = 0; r < n_; ++r) sizes_[r] = a.outerIndexPtr()[r + 1] - a.outerIndexPtr()[r];
-    HYPRE_IJMatrixSetRowSizes(ij_matrix_, sizes_.data());
-    HYPRE_IJMatrixInitialize(ij_matrix_);
-    columns_.assign(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros());
-    HYPRE_IJMatrixSetValues(ij_matrix_, static_cast<HYPRE_Int>(n_), sizes_.data(), rows_.data(), columns_.data(),
-                            a.valuePtr());
-    HYPRE_IJMatrixAssemble(ij_matrix_);
-    HYPRE_IJMatrixGetObject(ij_matrix_, reinterpret_cast<void**>(&parcsr_));
+    load_matrix(a.outerIndexPtr(), a.innerIndexPtr(), a.valuePtr());
     solve_index_ = 0;
     built_for_this_matrix_ = !keep;
     if (!keep) {
@@ -143,6 +130,28 @@ class HypreAmgPcgSolver final : public LinearSolver {
       HYPRE_ParCSRPCGSetup(pcg_, parcsr_, vector(b_), vector(x_));
     }
     return true;
+  }
+
+  void make_vectors() {
+    if (b_) return;
+    b_ = make_vector();
+    x_ = make_vector();
+    rows_.resize(n_);
+    for (HYPRE_BigInt r = 0; r < n_; ++r) rows_[r] = r;
+  }
+
+  // ij_matrix_ := the n_ rows given as compressed rows (row_start, column, value).
+  void load_matrix(const int* row_start, const int* column, const double* value) {
+    HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n_ - 1, 0, n_ - 1, &ij_matrix_);
+    HYPRE_IJMatrixSetObjectType(ij_matrix_, HYPRE_PARCSR);
+    sizes_.resize(n_);
+    for (HYPRE_BigInt r = 0; r < n_; ++r) sizes_[r] = row_start[r + 1] - row_start[r];
+    HYPRE_IJMatrixSetRowSizes(ij_matrix_, sizes_.data());
+    HYPRE_IJMatrixInitialize(ij_matrix_);
+    columns_.assign(column, column + row_start[n_]);
+    HYPRE_IJMatrixSetValues(ij_matrix_, static_cast<HYPRE_Int>(n_), sizes_.data(), rows_.data(), columns_.data(), value);
+    HYPRE_IJMatrixAssemble(ij_matrix_);
+    HYPRE_IJMatrixGetObject(ij_matrix_, reinterpret_cast<void**>(&parcsr_));
   }
 
   void create_solvers() {
@@ -259,6 +268,48 @@ class HypreAmgPcgSolver final : public LinearSolver {
   int extra_iterations_ = 0;           // taken with the kept hierarchy beyond fresh_iterations_
   bool stale_ = false;
 };
+
+// The kept hierarchy's matrix as hypre holds it (each row's diagonal first, then the others in
+// the order they were given): loaded again in that order, it assembles to the same matrix, whose
+// set-up (deterministic on one process) builds the same hierarchy.
+KeptPreconditioner HypreAmgPcgSolver::kept_preconditioner() const {
+  KeptPreconditioner kept;
+  if (!amg_matrix_ || stale_) return kept;  // a stale hierarchy is rebuilt at the next compute anyway
+  HYPRE_ParCSRMatrix built_for;
+  HYPRE_IJMatrixGetObject(amg_matrix_, reinterpret_cast<void**>(&built_for));
+  kept.row_start.reserve(n_ + 1);
+  kept.row_start.push_back(0);
+  for (HYPRE_BigInt r = 0; r < n_; ++r) {
+    HYPRE_Int size = 0;
+    HYPRE_BigInt* columns = nullptr;
+    HYPRE_Complex* values = nullptr;
+    HYPRE_ParCSRMatrixGetRow(built_for, r, &size, &columns, &values);
+    kept.column.insert(kept.column.end(), columns, columns + size);
+    kept.value.insert(kept.value.end(), values, values + size);
+    HYPRE_ParCSRMatrixRestoreRow(built_for, r, &size, &columns, &values);
+    kept.row_start.push_back(static_cast<int>(kept.column.size()));
+  }
+  kept.fresh_iterations = fresh_iterations_;
+  kept.extra_iterations = extra_iterations_;
+  return kept;
+}
+
+void HypreAmgPcgSolver::restore_preconditioner(const KeptPreconditioner& kept) {
+  if (kept.empty()) return;
+  destroy_solvers();
+  if (ij_matrix_ != amg_matrix_) destroy_matrix(ij_matrix_);
+  destroy_matrix(amg_matrix_);
+  ij_matrix_ = nullptr;
+  destroy_vectors();
+  n_ = kept.rows();
+  make_vectors();
+  load_matrix(kept.row_start.data(), kept.column.data(), kept.value.data());
+  create_solvers();
+  set_up_multigrid();
+  fresh_iterations_ = kept.fresh_iterations;
+  extra_iterations_ = kept.extra_iterations;
+  stale_ = kept.stale;
+}
 
 }  // namespace
 

@@ -60,6 +60,10 @@ class PressureProjection {
 
   void correct(const StepContext<D>& step, const VecArray<D>& u_star);
 
+  // The PPE solver's kept preconditioner (part of a checkpoint; sim/linear_solver.hpp).
+  KeptPreconditioner kept_preconditioner() const { return solver_->kept_preconditioner(); }
+  void restore_preconditioner(const KeptPreconditioner& kept) { solver_->restore_preconditioner(kept); }
+
  private:
   // The steps of solve(): the free-surface particles' known values into field_; the closed groups
   // (returns the number of unknowns); the matrix and right-hand side, row by row; the solve with

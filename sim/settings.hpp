@@ -97,7 +97,7 @@ struct SimulationSettings {
   std::string yield_formulation = "regularised";
   OptionValues yield_parameters;
 
-  LinearSolverSettings pressure_solver{"cg_ichol", 1e-8, 2000};
+  LinearSolverSettings pressure_solver{"amg_pcg", 1e-8, 2000};
   std::string pressure_scheme = "plain";  // a registered scheme (sim/pressure_scheme.hpp)
   PressureSchemeSteps pressure_steps;      // what that scheme does in a step (its entry's)
   PressureGradient pressure_gradient = PressureGradient::symmetric;

@@ -217,6 +217,8 @@ SimulationState Simulation<D>::state() const {
   s.spilled_mass = spilled_mass_;
   s.start_mass = start_mass_;
   s.wall_seconds = record_.wall_seconds;
+  s.pressure_preconditioner = stepper_.kept_pressure_preconditioner();
+  s.viscous_preconditioner = stepper_.kept_viscous_preconditioner();
   return s;
 }
 
@@ -233,6 +235,7 @@ void Simulation<D>::restore(const SimulationState& s) {
   spilled_mass_ = s.spilled_mass;
   if (s.start_mass > 0.0) start_mass_ = s.start_mass;
   wall_seconds_before_ = s.wall_seconds;
+  stepper_.restore_preconditioners(s.pressure_preconditioner, s.viscous_preconditioner);
   started_ = std::chrono::steady_clock::now();
   resumed_ = true;
 }

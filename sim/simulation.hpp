@@ -46,6 +46,7 @@ struct SimulationState {
   double spilled_mass = 0.0;        // mix mass taken out after leaving the domain, so far
   double start_mass = 0.0;          // the mix's mass at the start (the spilled fraction's reference)
   double wall_seconds = 0.0;  // of the run so far, so that a resumed run's clock goes on
+  KeptPreconditioner pressure_preconditioner, viscous_preconditioner;  // Stepper's, for a bit-for-bit resume
 };
 
 template <int D>

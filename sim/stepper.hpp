@@ -69,6 +69,15 @@ class Stepper {
     walls_.set_surface_without_column(symmetric);
   }
 
+  // The solvers' kept preconditioners, PPE and viscous system (part of a checkpoint: a resumed
+  // run's solves go on as the uninterrupted run's).
+  KeptPreconditioner kept_pressure_preconditioner() const { return pressure_.kept_preconditioner(); }
+  KeptPreconditioner kept_viscous_preconditioner() const { return viscous_.kept_preconditioner(); }
+  void restore_preconditioners(const KeptPreconditioner& pressure, const KeptPreconditioner& viscous) {
+    pressure_.restore_preconditioner(pressure);
+    viscous_.restore_preconditioner(viscous);
+  }
+
   const NeighbourList<D>& neighbours() const { return neighbours_; }
   const Kernel<D>& kernel() const { return kernel_; }
   const Eigen::VectorXd& volume() const { return volume_; }

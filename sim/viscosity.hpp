@@ -72,6 +72,12 @@ class ViscousPredictor {
     explicit_ = explicit_step && settings_.viscosity_scheme != ViscosityScheme::implicit && !exact_yield_;
   }
 
+  // The implicit system's solver's kept preconditioner (part of a checkpoint; sim/linear_solver.hpp).
+  KeptPreconditioner kept_preconditioner() const { return solver_ ? solver_->kept_preconditioner() : KeptPreconditioner{}; }
+  void restore_preconditioner(const KeptPreconditioner& kept) {
+    if (solver_) solver_->restore_preconditioner(kept);
+  }
+
  private:
   Vec<D> body_acceleration(const ParticleSet<D>& particles, int a) const {
     return fibresph::body_acceleration(settings_, particles, a);

@@ -113,6 +113,32 @@ TEST(Checkpoint, CarriesTheYieldStressSoAResumedRunGoesOnBitForBit) {
   fs::remove_all(dir);
 }
 
+// amg_pcg keeps its multigrid hierarchies from step to step (the PPE's and the viscous system's):
+// a checkpoint carries them, and the resumed run's steps are the uninterrupted run's to the bit.
+TEST(Checkpoint, CarriesTheKeptMultigridSoAResumedRunGoesOnBitForBit) {
+  const std::vector<std::string> amg = {"resolution.r0=0.01", "pressure.solver=amg_pcg", "viscosity.solver=amg_pcg"};
+  auto sim = testing::make_simulation<2>("paper/square_gap50_uhpscc1.json", amg);
+  for (int i = 0; i < 6; ++i) sim->step(1.0);
+  const fs::path dir = scratch("checkpoint_multigrid");
+  const SimulationState state = sim->state();
+  ASSERT_FALSE(state.pressure_preconditioner.empty()) << "no PPE hierarchy kept: the test would test nothing";
+  write_checkpoint(dir / "a.ckpt", "square", sim->particles(), state);
+  auto back = read_checkpoint<2>(dir / "a.ckpt");
+  EXPECT_EQ(back.state.pressure_preconditioner.value, state.pressure_preconditioner.value);
+  EXPECT_EQ(back.state.pressure_preconditioner.fresh_iterations, state.pressure_preconditioner.fresh_iterations);
+  EXPECT_EQ(back.state.viscous_preconditioner.column, state.viscous_preconditioner.column);
+  Simulation<2> resumed(sim->settings(), std::move(back.particles));
+  resumed.restore(back.state);
+  for (int i = 0; i < 6; ++i) {
+    sim->step(1.0);
+    resumed.step(1.0);
+    EXPECT_EQ(resumed.last_record().ppe_iterations, sim->last_record().ppe_iterations) << "step " << i;
+  }
+  EXPECT_TRUE(same_bits(resumed.particles().position, sim->particles().position));
+  EXPECT_TRUE(same_bits(resumed.particles().velocity, sim->particles().velocity));
+  fs::remove_all(dir);
+}
+
 std::string refusal(const fs::path& path, int dimension = 2) {
   try {
     if (dimension == 2)
@@ -123,6 +149,20 @@ std::string refusal(const fs::path& path, int dimension = 2) {
     return error.what();
   }
   return "accepted";
+}
+
+// A kept matrix whose rows or columns do not fit would send hypre past its arrays: refused.
+TEST(Checkpoint, AKeptMatrixThatIsNotWholeIsRefused) {
+  auto sim = casting_after_steps(1);
+  SimulationState state = sim->state();
+  state.pressure_preconditioner = {};
+  state.pressure_preconditioner.row_start = {0, 2, 3};
+  state.pressure_preconditioner.column = {0, 1, 2};  // column 2 of a 2-row matrix
+  state.pressure_preconditioner.value = {4.0, -1.0, 4.0};
+  const fs::path dir = scratch("checkpoint_kept_matrix");
+  write_checkpoint(dir / "bad.ckpt", "square", sim->particles(), state);
+  EXPECT_NE(refusal(dir / "bad.ckpt").find("not a whole 2-row matrix"), std::string::npos) << refusal(dir / "bad.ckpt");
+  fs::remove_all(dir);
 }
 
 TEST(Checkpoint, DamagedOrForeignFilesAreRefusedWithTheReason) {

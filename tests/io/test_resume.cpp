@@ -120,14 +120,16 @@ TEST(Resume, SigtermStopsWithACheckpointAndExit130AndResumeFinishesTheRun) {
 
 // A full disk, simulated by a file-size limit (ulimit -f): metrics.csv grows past it in the middle
 // of a run. The run ends with exit 4 and says so; every frame listed and the newest checkpoint
-// read back whole, and resume finishes the run once there is room.
+// read back whole, and resume finishes the run once there is room. The limit, 200 blocks of 512
+// bytes in sh, is above the checkpoints (under 75 kB, the kept PPE hierarchy's matrix included)
+// and below the 141 kB metrics.csv reaches at t = 3 s.
 TEST(Resume, AWriteFailureEndsWithExit4AndLeavesWholeFiles) {
   const fs::path dir = scratch("resume_full");
   const fs::path run = dir / "run";
   const std::string channel = testing::example_path("poiseuille_bingham_2d.json") + " --out " + run.string() +
                               " --set resolution.r0=0.005 --set 'domain.max=[0.05,0.07]' --set 'walls.0.max=[0.05,0.05]'"
                               " --set 'fluid.0.max=[0.05,0.05]' --set time.end=3 --set output.interval=0.25 --threads 1 --quiet";
-  FILE* pipe = popen(("ulimit -f 128; exec " FIBRESPH_BINARY " run " + channel + " 2>&1").c_str(), "r");
+  FILE* pipe = popen(("ulimit -f 200; exec " FIBRESPH_BINARY " run " + channel + " 2>&1").c_str(), "r");
   std::string said;
   char buffer[4096];
   while (std::fgets(buffer, sizeof buffer, pipe)) said += buffer;

@@ -3,7 +3,9 @@
 // a row) with a Dirichlet layer along one side, symmetric positive definite.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "sim/linear_solver.hpp"
 
@@ -133,6 +135,57 @@ void solve_sequence(const std::string& method, int unknowns_per_particle) {
 TEST_P(EverySolver, SolvesEveryMatrixOfASequenceWithTheSameUnknowns) { solve_sequence(GetParam(), 1); }
 
 TEST_P(EverySolver, SolvesEveryMatrixOfASequenceOfTwoComponentSystems) { solve_sequence(GetParam(), 2); }
+
+// Each column's entries reversed, the diagonal among them: the order in which the PPE is written
+// (the neighbour search's) for a solver that takes entries in any order.
+SparseMatrix in_search_order(SparseMatrix a) {
+  for (int j = 0; j < a.outerSize(); ++j) {
+    const int first = a.outerIndexPtr()[j], last = a.outerIndexPtr()[j + 1];
+    std::reverse(a.innerIndexPtr() + first, a.innerIndexPtr() + last);
+    std::reverse(a.valuePtr() + first, a.valuePtr() + last);
+  }
+  return a;
+}
+
+// A checkpoint carries what a solver keeps between computes (KeptPreconditioner); a new solver
+// given it must solve the rest of the sequence exactly as the one it was taken from: same
+// iterations, same answer to the last bit. amg_pcg must keep its hierarchy through the nearby
+// matrices, or the test would not test it.
+TEST_P(EverySolver, ASolverRestoredFromWhatItKeptSolvesOnBitForBit) {
+  const SparseMatrix laplacian = sph_laplacian(30);
+  const int n = static_cast<int>(laplacian.rows());
+  const LinearSolverSettings settings{GetParam(), 1e-10, 5000};
+  auto original = make_linear_solver(settings);
+  std::unique_ptr<LinearSolver> restored;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n), y;
+  for (int k = 0; k < 8; ++k) {
+    Eigen::VectorXd mu(n), exact(n);
+    for (int i = 0; i < n; ++i) {
+      mu[i] = 1.0 + 0.1 * std::sin(0.05 * i + k);
+      exact[i] = std::cos(0.07 * i + 0.3 * k) + 0.5;
+    }
+    SparseMatrix a = variable_coefficient(laplacian, mu);
+    if (!original->needs_sorted_entries()) a = in_search_order(a);
+    const Eigen::VectorXd b = a * exact;
+    if (k == 4) {
+      const KeptPreconditioner kept = original->kept_preconditioner();
+      if (GetParam() == "amg_pcg") {
+        ASSERT_EQ(kept.rows(), n) << "no hierarchy kept after four nearby matrices";
+      }
+      restored = make_linear_solver(settings);
+      restored->restore_preconditioner(kept);
+      y = x;
+    }
+    ASSERT_TRUE(k == 0 ? original->compute(a) : original->compute_same_unknowns(a));
+    const SolveReport report = original->solve(b, x);
+    ASSERT_TRUE(report.converged) << "matrix " << k;
+    if (!restored) continue;
+    ASSERT_TRUE(restored->compute_same_unknowns(a));
+    const SolveReport again = restored->solve(b, y);
+    EXPECT_EQ(again.iterations, report.iterations) << "matrix " << k;
+    EXPECT_EQ(std::memcmp(x.data(), y.data(), sizeof(double) * n), 0) << "matrix " << k;
+  }
+}
 
 class EveryIterativeSolver : public ::testing::TestWithParam<std::string> {};
 
