@@ -680,26 +680,30 @@ PeerResult peer_reference(const Options& options, const std::vector<std::string>
 }
 
 std::vector<Variant> peer_variants(const std::vector<std::string>& one_sweep) {
-  // The variants that keep the deferred Laplacian correction (up to 20 PPE solves a step) are not
-  // run at 19 881 particles: from their 3969-particle runs (103-160 s at 2 threads in session 12)
-  // and 2.2x the steps of 5x the particles, an estimated 20-45 min each, more than the rest of the
-  // sweep together.
+  // IC-CG with the deferred Laplacian correction in every step (up to 20 PPE solves a step), the
+  // defaults before session 28, is not run at 19 881 particles: from its 3969-particle runs
+  // (103-160 s at 2 threads in session 12) and 2.2x the steps of 5x the particles, an estimated
+  // 20-45 min, more than the rest of the sweep together.
   constexpr double corrected_finest = 0.02;
+  const std::vector<std::string> old_defaults = {"pressure.solver=cg_ichol", "pressure.laplacian_correction_speed=0"};
   return {
-      {"default", {}, false, corrected_finest},
-      {"amg_pcg", {"pressure.solver=amg_pcg"}, false, corrected_finest},
-      {"amg_one_sweep", one_sweep},
-      // Longer steps: the scene's CFL coefficient 0.1 (paper eq. 12) raised towards DFSPH's
-      // (0.4 of the particle diameter), the step count the peers' timing is for.
-      {"amg_one_sweep_alpha0.2", joined(one_sweep, {"time.alpha1=0.2"})},
-      {"amg_one_sweep_alpha0.3", joined(one_sweep, {"time.alpha1=0.3"})},
+      {"default", {}},
+      // Longer steps: the scene's CFL coefficient (paper eq. 12) raised towards DFSPH's (0.4 of
+      // the particle diameter), the step count the peers' timing is for.
+      {"default_alpha0.2", {"time.alpha1=0.2"}},
+      {"default_alpha0.3", {"time.alpha1=0.3"}},
+      {"default_alpha0.4", {"time.alpha1=0.4"}},
+      {"default_alpha0.5", {"time.alpha1=0.5"}},
       // The CFL bound on the spray too (time.spray_coefficient = alpha1, the paper's eq. 12 on
       // every particle): what the spray's own bound saves, and what it costs in error.
-      {"amg_one_sweep_alpha0.3_cfl_on_spray", joined(one_sweep, {"time.alpha1=0.3", "time.spray_coefficient=0.3"})},
-      {"amg_one_sweep_alpha0.4", joined(one_sweep, {"time.alpha1=0.4"})},
+      {"default_alpha0.3_cfl_on_spray", {"time.alpha1=0.3", "time.spray_coefficient=0.3"}},
       // The PPE's tolerance, 1e-8 by default, a hundred times looser.
-      {"amg_pcg_tol1e-6", {"pressure.solver=amg_pcg", "pressure.tolerance=1e-6"}},
-      {"amg_one_sweep_alpha0.3_tol1e-6", joined(one_sweep, {"time.alpha1=0.3", "pressure.tolerance=1e-6"})},
+      {"default_tol1e-6", {"pressure.tolerance=1e-6"}},
+      {"default_alpha0.3_tol1e-6", {"time.alpha1=0.3", "pressure.tolerance=1e-6"}},
+      // No Laplacian correction at all (the reference's settings).
+      {"amg_one_sweep", one_sweep},
+      {"ic_cg", {"pressure.solver=cg_ichol"}},
+      {"ic_cg_corrected_every_step", old_defaults, false, corrected_finest},
       {"cholmod", {"pressure.solver=cholmod"}, false, corrected_finest}};
 }
 
@@ -840,9 +844,9 @@ const std::vector<Case>& cases() {
       {"peer_dam_break",
        "The peers' dam break (examples/dam_break_peer_2d.json: 4 m tank, 1.5 m water column), 1 s; errors against a "
        "reference run at a finer r0 (its row; by default half the finest level's): the time the front reaches the far "
-       "wall, and the run-up height at 1 s (the top of the water at the far wall, spray left out). default, amg_pcg "
-       "and cholmod keep the deferred Laplacian correction (up to 20 PPE solves a step) and are not run below r0 = "
-       "20 mm.",
+       "wall, and the run-up height at 1 s (the top of the water at the far wall, spray left out). "
+       "ic_cg_corrected_every_step (the defaults before session 28) and cholmod take the deferred Laplacian "
+       "correction in every step (up to 20 PPE solves a step) and are not run below r0 = 20 mm.",
        peer_dam_break},
       {"scaling",
        "Cost per step against N: the peers' dam break from rest, 5 steps after 2 warm-up steps, r0 halved from "

@@ -328,7 +328,7 @@ std::vector<KeySpec> mix_keys() {
 std::vector<KeySpec> time_and_output_keys() {
   return {
       positive("time.end", json(), "s", "Simulated time at which the run ends."),
-      positive("time.alpha1", 0.1, "-", "CFL coefficient of paper eq. 12: dt <= alpha1 r0 / V_max.", 1.0),
+      positive("time.alpha1", 0.3, "-", "CFL coefficient of paper eq. 12: dt <= alpha1 r0 / V_max (the paper takes 0.1). 0.3 is the largest measured that costs no accuracy: the 2D slump deposit ends 1.85 r0 off lubrication's profile at 0.3 as at 0.1 (1.88 r0), and 2.44 r0 off at 0.4, past its test's 2 r0; the peers' dam break front arrives 2.0 % late at 0.3, 2.3 % at 0.1, in a third of the steps; every hard case runs to its end at 0.3 and 0.4 (docs/benchmarks.md, \"Issue 25: amg_pcg by default\").", 1.0),
       positive("time.spray_coefficient", 1.0, "-", "CFL coefficient of spray, the surface particles with no wall and no particle of unknown pressure within the support (they fly ballistically): dt <= c r0 / V_spray, while time.alpha1 bounds the rest; each drop moves less than the support per step, so it meets the bulk or a wall within reach. time.alpha1 here is the paper's CFL on every particle.", 2.0),
       positive("time.alpha2", 0.1, "-", "Viscous coefficient of paper eq. 12: dt <= alpha2 r0^2 rho / mu (explicit viscosity).", 1.0),
       positive("time.force_coefficient", 0.1, "-", "Body-force limit dt <= c sqrt(h / |g|); bounds dt while the mix is nearly at rest (0.25 let a settled casting blow up).", 1.0),

@@ -153,7 +153,7 @@ struct SimulationSettings {
   // (sim/rest_criterion.hpp); 0 = run to end_time.
   double rest_speed = 0.0;
   double rest_duration = 0.2;
-  double alpha1 = 0.1;        // CFL coefficient, paper eq. 12
+  double alpha1 = 0.3;        // CFL coefficient, paper eq. 12
   double spray_coefficient = 1.0;  // dt <= c_s r0 / V_spray for spray (sim/spray.hpp); alpha1 = the paper's CFL on all
   double alpha2 = 0.1;        // viscous coefficient, paper eq. 12 (explicit viscosity only)
   // dt <= c sqrt(h / |g|): bounds the first steps from rest, and the steps of a mix at rest
