@@ -651,11 +651,11 @@ PeerResult peer_run(const std::vector<std::string>& overrides, double r0, Meter&
 
 // The reference's front arrival and run-up: from a saved reference file when one is given,
 // otherwise run (and saved when asked). Reports its row.
-PeerResult peer_reference(const Options& options, const std::vector<std::string>& one_sweep, double reference_r0,
+PeerResult peer_reference(const Options& options, const std::vector<std::string>& settings, double reference_r0,
                           Measurement& ref_row) {
   const int threads = *std::max_element(options.threads.begin(), options.threads.end());
   const io::Scene ref_scene = io::load_scene(io::example_path("dam_break_peer_2d.json"),
-                                             joined({io::assignment("resolution.r0", reference_r0)}, one_sweep));
+                                             joined({io::assignment("resolution.r0", reference_r0)}, settings));
   PeerResult ref;
   SavedReference saved;
   if (const auto source = options.references.find("peer_dam_break"); source != options.references.end()) {
@@ -669,7 +669,7 @@ PeerResult peer_reference(const Options& options, const std::vector<std::string>
     }
   } else {
     Meter ref_meter(threads);
-    ref = peer_run(one_sweep, reference_r0, ref_meter, ref_row);
+    ref = peer_run(settings, reference_r0, ref_meter, ref_row);
     ref_row.note = "amg_pcg, no Laplacian correction";
     saved = measured_reference(options, "peer_dam_break", ref_scene.resolved, ref_row,
                                {{"arrival", ref.arrival}, {"run_up", ref.run_up}});
@@ -715,9 +715,10 @@ std::vector<Measurement> peer_dam_break(const Options& options) {
   // The reference is run as amg_one_sweep, without the deferred Laplacian correction: it re-solves
   // the PPE up to 20 times a step and did not make this flow more accurate (docs/benchmarks.md, the
   // session-7 table: run-up 6.4 % off with it, 5.3 % without), and at 80 000 particles it would
-  // take hours more. The CFL coefficient stays the scene's 0.1.
+  // take hours more. Its CFL coefficient is the paper's 0.1, a third of the default's steps (the
+  // saved reference was run so, when that was the scene's).
   const std::vector<std::string> one_sweep = {"pressure.solver=amg_pcg", "pressure.laplacian_correction=false"};
-  const PeerResult ref = peer_reference(options, one_sweep, reference_r0, ref_row);
+  const PeerResult ref = peer_reference(options, joined(one_sweep, {"time.alpha1=0.1"}), reference_r0, ref_row);
   std::vector<Measurement> rows{ref_row};
   const std::vector<Variant> variants = peer_variants(one_sweep);
   const auto measured = sweep("peer_dam_break", options, variants, levels, [&](const Variant& variant, double r0, int t) {
