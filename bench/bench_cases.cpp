@@ -702,6 +702,8 @@ std::vector<Variant> peer_variants(const std::vector<std::string>& one_sweep) {
       {"default_alpha0.3_tol1e-6", {"time.alpha1=0.3", "pressure.tolerance=1e-6"}},
       // No Laplacian correction at all (the reference's settings).
       {"amg_one_sweep", one_sweep},
+      // The reference's settings: no Laplacian correction, the paper's CFL coefficient.
+      {"amg_one_sweep_alpha0.1", joined(one_sweep, {"time.alpha1=0.1"})},
       {"ic_cg", {"pressure.solver=cg_ichol"}},
       {"ic_cg_corrected_every_step", old_defaults, false, corrected_finest},
       {"cholmod", {"pressure.solver=cholmod"}, false, corrected_finest}};

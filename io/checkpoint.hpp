@@ -3,7 +3,9 @@
 // continues exactly as the run would have gone on: the whole particle set and the time loop's
 // state (sim/simulation.hpp SimulationState), amg_pcg's kept multigrid hierarchies included (as the
 // matrices they were built for, sim/linear_solver.hpp KeptPreconditioner), so that the resumed
-// run's solves go as the uninterrupted run's, bit for bit. A checkpoint is written atomically and carries a
+// run's solves go as the uninterrupted run's, bit for bit. The hierarchies start afresh at every
+// frame, so a frame's checkpoint carries none; one written between frames (--checkpoint-every,
+// a signal) does. A checkpoint is written atomically and carries a
 // format version and a CRC-32 of its contents, so that a truncated, corrupted or foreign file is
 // refused with the reason, and the previous good checkpoint is used instead.
 #include <filesystem>

@@ -56,6 +56,8 @@ class LinearSolver {
   // compute (a resumed run).
   virtual KeptPreconditioner kept_preconditioner() const { return {}; }
   virtual void restore_preconditioner(const KeptPreconditioner&) {}
+  // Drops what is kept: the next compute starts afresh, as a new solver's would.
+  virtual void forget_preconditioner() {}
   // Solves with the last computed matrix, as often as needed; x holds the initial guess on entry
   // (warm start for Krylov methods) and the solution on exit.
   virtual SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;

@@ -67,6 +67,7 @@ class HypreAmgPcgSolver final : public LinearSolver {
   bool needs_sorted_entries() const override { return false; }
   KeptPreconditioner kept_preconditioner() const override;
   void restore_preconditioner(const KeptPreconditioner& kept) override;
+  void forget_preconditioner() override { stale_ = true; }  // rebuilt at the next compute
 
   SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
     SolveReport report;

@@ -63,6 +63,7 @@ class PressureProjection {
   // The PPE solver's kept preconditioner (part of a checkpoint; sim/linear_solver.hpp).
   KeptPreconditioner kept_preconditioner() const { return solver_->kept_preconditioner(); }
   void restore_preconditioner(const KeptPreconditioner& kept) { solver_->restore_preconditioner(kept); }
+  void forget_preconditioner() { solver_->forget_preconditioner(); }
 
  private:
   // The steps of solve(): the free-surface particles' known values into field_; the closed groups

@@ -280,6 +280,10 @@ RunEnd Simulation<D>::run(SimulationObserver<D>& observer) {
       observer.on_frame(particles_, record_, false);
       ++frame_;
       next_frame_ = std::min(end, frame_ * interval);
+      // The kept multigrid hierarchies start afresh at every frame, so that the frame's
+      // checkpoint, the one a resume usually starts from, need not carry them (the matrices
+      // they were built for are several times the particles' size); one set-up a frame.
+      stepper_.forget_preconditioners();
     }
     // A checkpoint is the state before the next step: written after the frame it goes with.
     if (frame_due || observer.checkpoint_due()) observer.on_checkpoint(particles_, state());

@@ -70,12 +70,17 @@ class Stepper {
   }
 
   // The solvers' kept preconditioners, PPE and viscous system (part of a checkpoint: a resumed
-  // run's solves go on as the uninterrupted run's).
+  // run's solves go on as the uninterrupted run's), and their reset at a frame
+  // (Simulation::run).
   KeptPreconditioner kept_pressure_preconditioner() const { return pressure_.kept_preconditioner(); }
   KeptPreconditioner kept_viscous_preconditioner() const { return viscous_.kept_preconditioner(); }
   void restore_preconditioners(const KeptPreconditioner& pressure, const KeptPreconditioner& viscous) {
     pressure_.restore_preconditioner(pressure);
     viscous_.restore_preconditioner(viscous);
+  }
+  void forget_preconditioners() {
+    pressure_.forget_preconditioner();
+    viscous_.forget_preconditioner();
   }
 
   const NeighbourList<D>& neighbours() const { return neighbours_; }

@@ -77,6 +77,9 @@ class ViscousPredictor {
   void restore_preconditioner(const KeptPreconditioner& kept) {
     if (solver_) solver_->restore_preconditioner(kept);
   }
+  void forget_preconditioner() {
+    if (solver_) solver_->forget_preconditioner();
+  }
 
  private:
   Vec<D> body_acceleration(const ParticleSet<D>& particles, int a) const {

@@ -48,12 +48,12 @@ kill -CONT "$running"
 wait "$benching"
 wait "$running"
 errors_are_round_off casting default
-# The peers' dam break: its reference saved, then read back (the amg_one_sweep variant is the reference's settings).
-"$bench" --cases peer_dam_break --variants amg_one_sweep --threads 1 --levels 0.0948 --reference 0.0948 \
+# The peers' dam break: its reference saved, then read back (the amg_one_sweep_alpha0.1 variant is the reference's settings).
+"$bench" --cases peer_dam_break --variants amg_one_sweep_alpha0.1 --threads 1 --levels 0.0948 --reference 0.0948 \
   --csv "$dir/bench.csv" --plots "$dir/plot-" --save-references "$dir/saved" > "$dir/out.txt"
-"$bench" --cases peer_dam_break --variants amg_one_sweep --threads 1 --levels 0.0948 --reference 0.0948 \
+"$bench" --cases peer_dam_break --variants amg_one_sweep_alpha0.1 --threads 1 --levels 0.0948 --reference 0.0948 \
   --csv "$dir/bench.csv" --plots "$dir/plot-" --reference-run "$dir/saved/peer_dam_break_r0_94.8mm.json" > "$dir/out.txt"
-errors_are_round_off peer_dam_break amg_one_sweep
+errors_are_round_off peer_dam_break amg_one_sweep_alpha0.1
 expect_refused() {
   local pattern=$1
   shift

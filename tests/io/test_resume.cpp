@@ -121,8 +121,8 @@ TEST(Resume, SigtermStopsWithACheckpointAndExit130AndResumeFinishesTheRun) {
 // A full disk, simulated by a file-size limit (ulimit -f): metrics.csv grows past it in the middle
 // of a run. The run ends with exit 4 and says so; every frame listed and the newest checkpoint
 // read back whole, and resume finishes the run once there is room. The limit, 200 blocks of 512
-// bytes in sh, is above the checkpoints (under 75 kB, the kept PPE hierarchy's matrix included)
-// and below the 141 kB metrics.csv reaches at t = 3 s.
+// bytes in sh, is above the frames' checkpoints (24 kB; one written between frames would carry
+// the kept hierarchies' matrices, 174 kB here) and below the 140 kB metrics.csv reaches at t = 3 s.
 TEST(Resume, AWriteFailureEndsWithExit4AndLeavesWholeFiles) {
   const fs::path dir = scratch("resume_full");
   const fs::path run = dir / "run";
