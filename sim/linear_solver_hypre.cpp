@@ -7,6 +7,7 @@
 #include <HYPRE.h>
 #include <HYPRE_IJ_mv.h>
 #include <HYPRE_parcsr_ls.h>
+#include <_hypre_parcsr_mv.h>
 
 #include <algorithm>
 #include <cmath>
@@ -57,8 +58,8 @@ class HypreAmgPcgSolver final : public LinearSolver {
   explicit HypreAmgPcgSolver(const LinearSolverSettings& settings) : settings_(settings) { start_hypre(); }
   ~HypreAmgPcgSolver() override {
     destroy_solvers();
-    if (ij_matrix_ != amg_matrix_) destroy_matrix(ij_matrix_);
-    destroy_matrix(amg_matrix_);
+    if (current_ != built_for_) destroy_matrix(current_);
+    destroy_matrix(built_for_);
     destroy_vectors();
   }
 
@@ -108,12 +109,12 @@ class HypreAmgPcgSolver final : public LinearSolver {
     matrix_ = &a;
     const HYPRE_BigInt n = static_cast<HYPRE_BigInt>(a.rows());
     const bool keep = same_unknowns && !stale_ && amg_ && n == n_;
-    if (ij_matrix_ != amg_matrix_) destroy_matrix(ij_matrix_);
-    ij_matrix_ = nullptr;
+    if (current_ != built_for_) destroy_matrix(current_);
+    current_ = nullptr;
     if (!keep) {
       destroy_solvers();
-      destroy_matrix(amg_matrix_);
-      amg_matrix_ = nullptr;
+      destroy_matrix(built_for_);
+      built_for_ = nullptr;
     }
     if (n != n_) destroy_vectors();
     n_ = n;
@@ -128,7 +129,7 @@ class HypreAmgPcgSolver final : public LinearSolver {
       set_up_multigrid();
     } else {
       // The new operator for CG; the preconditioner's set-up is the no-op (the kept hierarchy).
-      HYPRE_ParCSRPCGSetup(pcg_, parcsr_, vector(b_), vector(x_));
+      HYPRE_ParCSRPCGSetup(pcg_, current_, vector(b_), vector(x_));
     }
     return true;
   }
@@ -141,18 +142,38 @@ class HypreAmgPcgSolver final : public LinearSolver {
     for (HYPRE_BigInt r = 0; r < n_; ++r) rows_[r] = r;
   }
 
-  // ij_matrix_ := the n_ rows given as compressed rows (row_start, column, value).
+  // current_ := the n_ rows given as compressed rows (row_start, column, value), as the ParCSR
+  // matrix of one process: every entry in its diagonal block, each row's diagonal entry first (as
+  // BoomerAMG's smoothers read it) and the others in the order given, as HYPRE_IJMatrixAssemble
+  // puts them, so that the matrix is the one the IJ interface would give, without the IJ
+  // interface's auxiliary copy and per-entry search (4 % of a step of the peers' dam break).
   void load_matrix(const int* row_start, const int* column, const double* value) {
-    HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n_ - 1, 0, n_ - 1, &ij_matrix_);
-    HYPRE_IJMatrixSetObjectType(ij_matrix_, HYPRE_PARCSR);
-    sizes_.resize(n_);
-    for (HYPRE_BigInt r = 0; r < n_; ++r) sizes_[r] = row_start[r + 1] - row_start[r];
-    HYPRE_IJMatrixSetRowSizes(ij_matrix_, sizes_.data());
-    HYPRE_IJMatrixInitialize(ij_matrix_);
-    columns_.assign(column, column + row_start[n_]);
-    HYPRE_IJMatrixSetValues(ij_matrix_, static_cast<HYPRE_Int>(n_), sizes_.data(), rows_.data(), columns_.data(), value);
-    HYPRE_IJMatrixAssemble(ij_matrix_);
-    HYPRE_IJMatrixGetObject(ij_matrix_, reinterpret_cast<void**>(&parcsr_));
+    HYPRE_BigInt starts[2] = {0, n_};
+    hypre_ParCSRMatrix* m = hypre_ParCSRMatrixCreate(MPI_COMM_SELF, n_, n_, starts, starts, 0, row_start[n_], 0);
+    hypre_ParCSRMatrixInitialize(m);
+    hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(m);
+    HYPRE_Int* first = hypre_CSRMatrixI(diag);
+    HYPRE_Int* columns = hypre_CSRMatrixJ(diag);
+    HYPRE_Complex* values = hypre_CSRMatrixData(diag);
+    for (HYPRE_Int r = 0; r < n_; ++r) {
+      const int begin = row_start[r], end = row_start[r + 1];
+      first[r] = begin;
+      const int* at = std::find(column + begin, column + end, r);
+      int next = begin;
+      if (at != column + end) {
+        columns[next] = r;
+        values[next++] = value[at - column];
+      }
+      for (int e = begin; e < end; ++e)
+        if (column + e != at) {
+          columns[next] = column[e];
+          values[next++] = value[e];
+        }
+    }
+    first[n_] = row_start[n_];
+    hypre_ParCSRMatrixSetNumNonzeros(m);
+    hypre_ParCSRMatrixSetDNumNonzeros(m);
+    current_ = m;
   }
 
   void create_solvers() {
@@ -193,10 +214,10 @@ class HypreAmgPcgSolver final : public LinearSolver {
   void set_up_multigrid() {
     set(b_, Eigen::VectorXd::Zero(n_));
     set(x_, Eigen::VectorXd::Zero(n_));
-    HYPRE_BoomerAMGSetup(amg_, parcsr_, vector(b_), vector(x_));
-    HYPRE_ParCSRPCGSetup(pcg_, parcsr_, vector(b_), vector(x_));
-    if (amg_matrix_ != ij_matrix_) destroy_matrix(amg_matrix_);
-    amg_matrix_ = ij_matrix_;
+    HYPRE_BoomerAMGSetup(amg_, current_, vector(b_), vector(x_));
+    HYPRE_ParCSRPCGSetup(pcg_, current_, vector(b_), vector(x_));
+    if (built_for_ != current_) destroy_matrix(built_for_);
+    built_for_ = current_;
     fresh_iterations_.clear();
     extra_iterations_ = 0;
     stale_ = false;
@@ -206,7 +227,7 @@ class HypreAmgPcgSolver final : public LinearSolver {
     HYPRE_PCGSetMaxIter(pcg_, max_iterations);
     set(b_, b);
     set(x_, x);  // warm start
-    HYPRE_ParCSRPCGSolve(pcg_, parcsr_, vector(b_), vector(x_));
+    HYPRE_ParCSRPCGSolve(pcg_, current_, vector(b_), vector(x_));
     HYPRE_ClearAllErrors();  // not converging within max_iterations is reported below, not by hypre
     HYPRE_Int iterations = 0;
     HYPRE_PCGGetNumIterations(pcg_, &iterations);
@@ -236,8 +257,8 @@ class HypreAmgPcgSolver final : public LinearSolver {
     HYPRE_IJVectorGetObject(v, reinterpret_cast<void**>(&p));
     return p;
   }
-  static void destroy_matrix(HYPRE_IJMatrix& m) {
-    if (m) HYPRE_IJMatrixDestroy(m);
+  static void destroy_matrix(HYPRE_ParCSRMatrix& m) {
+    if (m) HYPRE_ParCSRMatrixDestroy(m);
     m = nullptr;
   }
   void destroy_solvers() {
@@ -254,12 +275,10 @@ class HypreAmgPcgSolver final : public LinearSolver {
   LinearSolverSettings settings_;
   const SparseMatrix* matrix_ = nullptr;
   HYPRE_BigInt n_ = 0;
-  std::vector<HYPRE_BigInt> rows_, columns_;
-  std::vector<HYPRE_Int> sizes_;
+  std::vector<HYPRE_BigInt> rows_;
   Eigen::VectorXd guess_;  // a kept-hierarchy solve's start, for its repeat after a rebuild
-  HYPRE_IJMatrix ij_matrix_ = nullptr;   // the current matrix, CG's operator
-  HYPRE_IJMatrix amg_matrix_ = nullptr;  // the matrix the kept hierarchy was built for
-  HYPRE_ParCSRMatrix parcsr_ = nullptr;
+  HYPRE_ParCSRMatrix current_ = nullptr;    // the current matrix, CG's operator
+  HYPRE_ParCSRMatrix built_for_ = nullptr;  // the matrix the kept hierarchy was built for
   HYPRE_IJVector b_ = nullptr, x_ = nullptr;
   HYPRE_Solver amg_ = nullptr, pcg_ = nullptr;
   static constexpr int setup_cost_iterations = 10;  // a build's cost in PCG iterations (above)
@@ -275,9 +294,8 @@ class HypreAmgPcgSolver final : public LinearSolver {
 // set-up (deterministic on one process) builds the same hierarchy.
 KeptPreconditioner HypreAmgPcgSolver::kept_preconditioner() const {
   KeptPreconditioner kept;
-  if (!amg_matrix_ || stale_) return kept;  // a stale hierarchy is rebuilt at the next compute anyway
-  HYPRE_ParCSRMatrix built_for;
-  HYPRE_IJMatrixGetObject(amg_matrix_, reinterpret_cast<void**>(&built_for));
+  if (!built_for_ || stale_) return kept;  // a stale hierarchy is rebuilt at the next compute anyway
+  HYPRE_ParCSRMatrix built_for = built_for_;
   kept.row_start.reserve(n_ + 1);
   kept.row_start.push_back(0);
   for (HYPRE_BigInt r = 0; r < n_; ++r) {
@@ -298,9 +316,9 @@ KeptPreconditioner HypreAmgPcgSolver::kept_preconditioner() const {
 void HypreAmgPcgSolver::restore_preconditioner(const KeptPreconditioner& kept) {
   if (kept.empty()) return;
   destroy_solvers();
-  if (ij_matrix_ != amg_matrix_) destroy_matrix(ij_matrix_);
-  destroy_matrix(amg_matrix_);
-  ij_matrix_ = nullptr;
+  if (current_ != built_for_) destroy_matrix(current_);
+  destroy_matrix(built_for_);
+  current_ = nullptr;
   destroy_vectors();
   n_ = kept.rows();
   make_vectors();
