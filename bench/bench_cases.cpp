@@ -706,6 +706,9 @@ std::vector<Variant> peer_variants(const std::vector<std::string>& one_sweep) {
       {"amg_one_sweep_alpha0.1", joined(one_sweep, {"time.alpha1=0.1"})},
       {"ic_cg", {"pressure.solver=cg_ichol"}},
       {"ic_cg_corrected_every_step", old_defaults, false, corrected_finest},
+      // The defaults of the session before amg_pcg and alpha1 = 0.3 became them (commit 2f2adfe).
+      {"defaults_at_2f2adfe", {"pressure.solver=cg_ichol", "viscosity.solver=cg_ichol", "time.alpha1=0.1"}, false,
+       corrected_finest},
       {"cholmod", {"pressure.solver=cholmod"}, false, corrected_finest}};
 }
 

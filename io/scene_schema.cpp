@@ -356,7 +356,7 @@ std::vector<KeySpec> viscosity_keys() {
   std::vector<KeySpec> keys{
       registry_choice("viscosity.scheme", viscosity_schemes(), "How the viscous term is stepped:"),
       choice("viscosity.solver", "amg_pcg", solvers, "Linear solver of the implicit viscous system. amg_pcg (hypre's multigrid-preconditioned CG, coarsened aggressively for the two or three velocity components a particle) took the paper's square casting at 4000 particles to 0.3 s in 33 s against IC-CG's 55 s (1 thread), whose re-ordering and factorisation each step took 38 % of it (docs/benchmarks.md, \"Issue 25: amg_pcg by default\"); its kept hierarchy goes into checkpoints."),
-      positive("viscosity.tolerance", 1e-8, "-", "Relative residual of the viscous solve.", 1e-2),
+      positive("viscosity.tolerance", 1e-6, "-", "Relative residual of the viscous solve. 1e-6: the predictor u* is projected afterwards, and on the paper's square casting at 4000 particles to 0.5 s 1e-6 took 14 % less time than 1e-8 (35 against 50 viscous iterations a step) for the same fill to the digit and 0.3 % less kinetic energy (docs/benchmarks.md, \"Issue 25: amg_pcg by default\").", 1e-2),
       integer("viscosity.max_iterations", 1000, 1, 1000000, "Iteration limit of a Krylov viscous solve."),
       integer("viscosity.picard_iterations", 5, 1, 100, "Most Picard sweeps on mu(u*) per step (non-Newtonian scenes only); 1 = viscosity lagged from the last step, which can lock a spurious plug onto a wall when dt is far above the viscous time r0^2 rho / eta."),
       positive("viscosity.picard_tolerance", 1e-3, "-", "Relative change of u* that ends the Picard sweeps."),

@@ -84,7 +84,7 @@ struct SimulationSettings {
   Rheology rheology;
 
   ViscosityScheme viscosity_scheme = ViscosityScheme::automatic;
-  LinearSolverSettings viscosity_solver{"amg_pcg", 1e-8, 1000};
+  LinearSolverSettings viscosity_solver{"amg_pcg", 1e-6, 1000};
   int picard_iterations = 5;  // 1 = viscosity lagged from the previous step
   double picard_tolerance = 1e-3;
   std::string pair_mean = "pair_strain";  // a registered pair mean (sim/pair_mean.hpp)
