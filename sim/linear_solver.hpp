@@ -76,4 +76,21 @@ std::unique_ptr<LinearSolver> make_amg_pcg_solver(const LinearSolverSettings& se
 
 double relative_residual(const SparseMatrix& a, const Eigen::VectorXd& b, const Eigen::VectorXd& x);
 
+// Orders the entries first..last of a compressed row (or column) by index, as a matrix for a
+// solver that needs_sorted_entries() must have them (insertion sort: a row of a particle system
+// holds a few tens of entries, nearly in order).
+inline void sort_entries(int* index, double* value, int first, int last) {
+  for (int i = first + 1; i < last; ++i) {
+    const int c = index[i];
+    const double v = value[i];
+    int j = i;
+    for (; j > first && index[j - 1] > c; --j) {
+      index[j] = index[j - 1];
+      value[j] = value[j - 1];
+    }
+    index[j] = c;
+    value[j] = v;
+  }
+}
+
 }  // namespace fibresph

@@ -155,26 +155,7 @@ void PressureProjection<D>::assemble(const StepContext<D>& step, const VecArray<
 #pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     assemble_row(a, step, u_star, start[a]);
-    if (sort) sort_row(start[a], start[a + 1]);
-  }
-}
-
-// Orders a row's entries by column, as a compressed sparse matrix keeps them (insertion sort: a
-// row holds a few tens of entries, in the cell order of the neighbour search).
-template <int D>
-void PressureProjection<D>::sort_row(int first, int last) {
-  int* column = matrix_.innerIndexPtr();
-  double* value = matrix_.valuePtr();
-  for (int i = first + 1; i < last; ++i) {
-    const int c = column[i];
-    const double v = value[i];
-    int j = i;
-    for (; j > first && column[j - 1] > c; --j) {
-      column[j] = column[j - 1];
-      value[j] = value[j - 1];
-    }
-    column[j] = c;
-    value[j] = v;
+    if (sort) sort_entries(matrix_.innerIndexPtr(), matrix_.valuePtr(), start[a], start[a + 1]);
   }
 }
 

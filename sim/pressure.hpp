@@ -77,7 +77,6 @@ class PressureProjection {
     matrix_.innerIndexPtr()[entry] = column;
     matrix_.valuePtr()[entry] = value;
   }
-  void sort_row(int first, int last);
   void solve_sweeps(const StepContext<D>& step, const VecArray<D>& u_star, PressureReport& report);
 
   // Kernel-corrected gradient of the solved field (p, or the increment) at fluid particle a.

@@ -120,51 +120,78 @@ void ViscousPredictor<D>::explicit_step(const StepContext<D>& step, VecArray<D>&
   }
 }
 
+// The implicit system, written in place as compressed rows (it is symmetric: its compressed
+// columns are its rows), no triplets: D rows per fluid particle a, row D a + k holding the D
+// entries of a's diagonal block and one entry -c_ab per fluid neighbour b (column D b + k: the
+// operator couples a velocity component only to the same component, but for the wall ghosts'
+// block). Sorted by column only where it must be.
 template <int D>
 void ViscousPredictor<D>::assemble(const StepContext<D>& step) {
+  const auto& neighbours = step.neighbours;
+  const int n = step.particles.fluid_count;
+  const int unknowns = D * n;
+  rhs_.resize(unknowns);
+  matrix_.resize(unknowns, unknowns);
+  int* row = matrix_.outerIndexPtr();
+  row[0] = 0;
+  for (int a = 0; a < n; ++a) {
+    int fluid_neighbours = 0;
+    for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) fluid_neighbours += neighbours.neighbour(p) < n;
+    for (int k = 0; k < D; ++k) row[D * a + k + 1] = row[D * a + k] + D + fluid_neighbours;
+  }
+  matrix_.resizeNonZeros(row[unknowns]);
+  // Eigen's sum with an exact-yield formulation's extra part (lend_solve) also needs them sorted.
+  const bool sort = solver_->needs_sorted_entries() || exact_yield_;
+#pragma omp parallel for schedule(static)
+  for (int a = 0; a < n; ++a) {
+    assemble_rows(step, a);
+    if (sort)
+      for (int k = 0; k < D; ++k)
+        sort_entries(matrix_.innerIndexPtr(), matrix_.valuePtr(), row[D * a + k], row[D * a + k + 1]);
+  }
+}
+
+// Particle a's D rows (eq. 5, implicit): each row's diagonal block first, then its neighbours in
+// the neighbour list's order.
+template <int D>
+void ViscousPredictor<D>::assemble_rows(const StepContext<D>& step, int a) {
   const auto& particles = step.particles;
   const auto& neighbours = step.neighbours;
   const auto& walls = step.walls;
   const double dt = step.dt;
   const int n = particles.fluid_count;
-  const int unknowns = D * n;
-  rhs_.resize(unknowns);
-  // Row blocks are assembled in parallel into per-row slices of one triplet array.
-  std::vector<int> start(n + 1, 0);
-  for (int a = 0; a < n; ++a) {
-    int fluid_neighbours = 0;
-    for (int p = neighbours.begin(a); p < neighbours.end(a); ++p)
-      fluid_neighbours += neighbours.neighbour(p) < n;
-    start[a + 1] = start[a] + D * (fluid_neighbours + D);
-  }
-  triplets_.resize(start[n]);
-#pragma omp parallel for schedule(static)
-  for (int a = 0; a < n; ++a) {
-    const double ma = particles.mass[a];
-    Mat<D> diagonal = ma * Mat<D>::Identity();
-    Vec<D> rhs = ma * (particles.velocity.col(a) + dt * body_acceleration(particles, a));
-    if (stress_form_) rhs += ma * dt * stress_correction_.col(a);
-    int t = start[a];
-    for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
-      const int b = neighbours.neighbour(p);
-      const double c = dt * ma * pair_coefficient(particles, neighbours, a, p, b);
-      if (b < n) {
-        diagonal.diagonal().array() += c;
-        for (int k = 0; k < D; ++k) triplets_[t++] = {D * a + k, D * b + k, -c};
-      } else {
-        // Ghost: u_a - u_b = G (u_a - u_w), G from the wall condition (sim/walls.hpp).
-        const auto& wall = walls.wall(b);
-        const Mat<D> ghost = walls.ghost_matrix(b, neighbours.r(p), a, particles.velocity.col(a));
-        diagonal += c * ghost;
-        rhs += c * ghost * wall.velocity;
+  const int* row = matrix_.outerIndexPtr();
+  int* column = matrix_.innerIndexPtr();
+  double* value = matrix_.valuePtr();
+  const double ma = particles.mass[a];
+  Mat<D> diagonal = ma * Mat<D>::Identity();
+  Vec<D> rhs = ma * (particles.velocity.col(a) + dt * body_acceleration(particles, a));
+  if (stress_form_) rhs += ma * dt * stress_correction_.col(a);
+  int t = D;  // the next neighbour entry, counted from each row's start
+  for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
+    const int b = neighbours.neighbour(p);
+    const double c = dt * ma * pair_coefficient(particles, neighbours, a, p, b);
+    if (b < n) {
+      diagonal.diagonal().array() += c;
+      for (int k = 0; k < D; ++k) {
+        column[row[D * a + k] + t] = D * b + k;
+        value[row[D * a + k] + t] = -c;
       }
+      ++t;
+    } else {
+      // Ghost: u_a - u_b = G (u_a - u_w), G from the wall condition (sim/walls.hpp).
+      const auto& wall = walls.wall(b);
+      const Mat<D> ghost = walls.ghost_matrix(b, neighbours.r(p), a, particles.velocity.col(a));
+      diagonal += c * ghost;
+      rhs += c * ghost * wall.velocity;
     }
-    for (int i = 0; i < D; ++i)
-      for (int j = 0; j < D; ++j) triplets_[t++] = {D * a + i, D * a + j, diagonal(i, j)};
-    rhs_.template segment<D>(D * a) = rhs;
   }
-  matrix_.resize(unknowns, unknowns);
-  matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+  for (int i = 0; i < D; ++i)
+    for (int j = 0; j < D; ++j) {
+      column[row[D * a + i] + j] = D * a + j;
+      value[row[D * a + i] + j] = diagonal(i, j);
+    }
+  rhs_.template segment<D>(D * a) = rhs;
 }
 
 template <int D>

@@ -98,6 +98,7 @@ class ViscousPredictor {
   SolveReport implicit_solve(const StepContext<D>& step, VecArray<D>& u_star);
   // The implicit system's matrix and right-hand side (without an exact-yield force), into matrix_ and rhs_.
   void assemble(const StepContext<D>& step);
+  void assemble_rows(const StepContext<D>& step, int a);  // particle a's D rows of it
   // What an exact-yield formulation borrows: this system at a constant viscosity (ViscousSolve).
   ViscousSolve<D> lend_solve(const StepContext<D>& step);
 
@@ -117,7 +118,6 @@ class ViscousPredictor {
   VecArray<D> stress_correction_;  // w (stress form - Morris) as an acceleration, zero off the interior
   LaplacianStencil<D> laplacian_;
   std::unique_ptr<LinearSolver> solver_;
-  std::vector<Eigen::Triplet<double>> triplets_;
   SparseMatrix matrix_;
   Eigen::VectorXd rhs_, solution_, yield_rhs_;
   bool factorised_ = false;  // the lent system's factorisation succeeded

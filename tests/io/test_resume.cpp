@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -71,11 +72,17 @@ TEST(Resume, KilledAtARandomPointAfterTAndResumedEndsBitForBitAsTheUninterrupted
   const fs::path killed = dir / "killed";
   const pid_t pid = spawn(FIBRESPH_BINARY " run " + casting_run_scene() + " --out " + killed.string() + casting_run_options);
   ASSERT_GT(pid, 0);
-  // T = 0.2 s: wait for its frame (and so its checkpoint), then kill at a random point after it
-  // (the 0.4 s of the run after T take seconds, so the kill lands before the end).
+  // T = 0.2 s: wait for its frame (and so its checkpoint), then kill at a random point after it,
+  // within 80 % of the wall time the uninterrupted run took from T to its end (0.7 s at 1
+  // thread in session 29), so that the kill lands before the end.
+  const auto whole_metrics = read_csv(whole / "metrics.csv");
+  const auto times = whole_metrics.values("time"), walls = whole_metrics.values("wall_seconds");
+  const auto at_t = std::lower_bound(times.begin(), times.end(), 0.2 - 1e-9) - times.begin();
+  const double after_t = walls.back() - walls[at_t];
+  ASSERT_GT(after_t, 0.05) << "the run from T to its end is too short to be killed in";
   while (!lists_time(killed / "particles.pvd", 0.2)) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   std::mt19937 random(std::random_device{}());
-  const int delay_ms = std::uniform_int_distribution<int>(0, 1200)(random);
+  const int delay_ms = std::uniform_int_distribution<int>(0, static_cast<int>(800 * after_t))(random);
   std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
   ::kill(pid, SIGKILL);
   int status = 0;
