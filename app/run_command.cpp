@@ -334,7 +334,7 @@ int run_scene(const io::Scene& scene, const fs::path& dir, const RunOptions& opt
   if (resume) simulation.restore(start.state);
   const auto description = postproc::describe_run(scene, start.setup, dir);
   // A resumed run's metrics.csv goes on after the checkpoint's row.
-  if (resume) io::truncate_metrics(dir / "metrics.csv", start.state.time);
+  if (resume) io::truncate_metrics(dir / "metrics.csv", start.state.step);
   RunFolderWriter<D> writer(dir, settings.domain, description, progress, options.checkpoint_every,
                             resume ? start.state.time : -1.0, start.metrics, postproc::SceneMetrics<D>(start.setup));
   if (const int status = run_to_end(simulation, writer, progress, dir)) return status;

@@ -3,6 +3,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
@@ -210,11 +211,19 @@ void get_preconditioner(Reader& r, KeptPreconditioner& kept) {
   }
   const int n = kept.rows();
   const auto& start = kept.row_start;
-  bool whole = start.front() == 0 && static_cast<std::size_t>(start.back()) == kept.column.size() &&
-               kept.column.size() == kept.value.size();
-  for (int row = 0; whole && row < n; ++row) whole = start[row] <= start[row + 1];
-  for (int column : kept.column) whole = whole && column >= 0 && column < n;
+  const auto& column = kept.column;
+  bool whole = start.front() == 0 && static_cast<std::size_t>(start.back()) == column.size() &&
+               column.size() == kept.value.size();
+  // Each row holds its diagonal entry first, as the solver wrote it (and as BoomerAMG reads it).
+  for (int row = 0; whole && row < n; ++row) whole = start[row] < start[row + 1] && column[start[row]] == row;
+  for (int c : column) whole = whole && c >= 0 && c < n;
   if (!whole) r.fail("a kept preconditioner's matrix is not a whole " + std::to_string(n) + "-row matrix");
+  for (double v : kept.value)
+    if (!std::isfinite(v)) r.fail("a kept preconditioner's matrix has a non-finite entry");
+  constexpr int most_iterations = 1 << 24;
+  bool counts = kept.extra_iterations >= 0 && kept.extra_iterations < most_iterations;
+  for (int i : kept.fresh_iterations) counts = counts && i >= 0 && i < most_iterations;
+  if (!counts) r.fail("a kept preconditioner's iteration counts are out of range");
 }
 
 void read_state(Reader& r, SimulationState& s) {

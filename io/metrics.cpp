@@ -113,18 +113,22 @@ void MetricsWriter::write(const StepRecord& r, const std::vector<double>& extra)
     throw std::runtime_error("cannot write '" + path_.string() + "'");
 }
 
-void truncate_metrics(const std::filesystem::path& path, double time) {
+void truncate_metrics(const std::filesystem::path& path, long step) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read '" + path.string() + "'");
   std::string kept, line;
   bool header = true;
   while (std::getline(in, line)) {
-    // A row a kill cut short has no newline: it goes, and so do the rows after `time`.
+    // A row a kill cut short has no newline: it goes, and so do the rows after `step`. Rows go by
+    // their step (the second column), not their time: a time is written to 10 digits, and a
+    // checkpoint's between frames is no round number, so its own row could read as later.
     const bool complete = !in.eof();
     if (!header) {
+      const auto comma = line.find(',');
       char* end = nullptr;
-      const double t = std::strtod(line.c_str(), &end);
-      if (!complete || end == line.c_str() || t > time * (1.0 + 1e-12)) continue;
+      const char* first = comma == std::string::npos ? line.c_str() + line.size() : line.c_str() + comma + 1;
+      const long s = std::strtol(first, &end, 10);
+      if (!complete || end == first || s > step) continue;
     }
     header = false;
     kept += line + "\n";

@@ -42,7 +42,7 @@ class MetricsWriter {
   std::size_t extra_ = 0;
 };
 
-// Keeps the header and the rows up to `time` (a resumed run takes over from there), atomically.
-void truncate_metrics(const std::filesystem::path& path, double time);
+// Keeps the header and the rows up to `step` (a resumed run takes over from there), atomically.
+void truncate_metrics(const std::filesystem::path& path, long step);
 
 }  // namespace fibresph::io

@@ -9,6 +9,13 @@
 #include <HYPRE_parcsr_ls.h>
 #include <_hypre_parcsr_mv.h>
 
+// load_matrix builds hypre's ParCSR matrix itself (its internal header), passing the row
+// partition from the stack: hypre copies it into the matrix from release 2.22 on; earlier
+// releases kept the pointer and freed it with the matrix.
+#if !defined(HYPRE_RELEASE_NUMBER) || HYPRE_RELEASE_NUMBER < 22200
+#error "fibresph needs hypre 2.22 or newer (Debian 12 has 2.26)"
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>

@@ -185,24 +185,6 @@ void NeighbourList<D>::build(const ParticleSet<D>& particles, const Domain<D>& d
   }
 }
 
-template <int D>
-void NeighbourList<D>::refresh_geometry(const ParticleSet<D>& particles, const Domain<D>& domain,
-                                        const Kernel<D>& kernel) {
-  const int rows = this->rows();
-#pragma omp parallel for schedule(static)
-  for (int a = 0; a < rows; ++a) {
-    const Vec<D> xa = particles.position.col(a);
-    for (int p = offset_[a]; p < offset_[a + 1]; ++p) {
-      const Vec<D> d = domain.displacement(xa, particles.position.col(index_[p]));
-      const double r = d.norm();
-      r_.col(p) = d;
-      distance_[p] = r;
-      w_[p] = kernel.value(r);
-      f_[p] = kernel.gradient_factor(r);
-    }
-  }
-}
-
 template class NeighbourList<2>;
 template class NeighbourList<3>;
 

@@ -48,10 +48,8 @@ struct CellGrid {
 template <int D>
 class NeighbourList {
  public:
+  // The pairs within the support, and their geometry (r, W, grad W), at the positions given.
   void build(const ParticleSet<D>& particles, const Domain<D>& domain, const Kernel<D>& kernel);
-  // Recomputes r, w, f for the same pairs after particles moved a little (particle shifting).
-  void refresh_geometry(const ParticleSet<D>& particles, const Domain<D>& domain,
-                        const Kernel<D>& kernel);
 
   int rows() const { return static_cast<int>(offset_.size()) - 1; }
   int begin(int a) const { return offset_[a]; }

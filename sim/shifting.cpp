@@ -3,12 +3,11 @@
 namespace fibresph {
 
 template <int D>
-void shift_particles(ParticleSet<D>& particles, NeighbourList<D>& neighbours,
+void shift_particles(ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
                      const SimulationSettings<D>& settings, const Kernel<D>& kernel,
                      const Eigen::VectorXd& volume, const std::vector<Mat<D>>& velocity_gradient,
                      double dt) {
   const int n = particles.fluid_count;
-  neighbours.refresh_geometry(particles, settings.domain, kernel);
   const double cap = settings.shifting_max * settings.r0;
   const double h = settings.h();
   const bool with_gradient =
@@ -20,9 +19,15 @@ void shift_particles(ParticleSet<D>& particles, NeighbourList<D>& neighbours,
     // Fibre ends are material points of a rigid body: shifting would move them through the mix.
     if (!particles.fibre_id.empty() && particles.fibre_id[a] >= 0) continue;
     if (!particles.inclusion_id.empty() && particles.inclusion_id[a] >= 0) continue;  // so are an inclusion's
+    // grad C at the moved positions, over the pairs the step's search found: computed here
+    // rather than by refreshing the pairs' stored geometry, which nothing after the shift reads.
+    const Vec<D> xa = particles.position.col(a);
     Vec<D> grad_c = Vec<D>::Zero();
-    for (int p = neighbours.begin(a); p < neighbours.end(a); ++p)
-      grad_c += volume[neighbours.neighbour(p)] * neighbours.grad_w(p);
+    for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
+      const int b = neighbours.neighbour(p);
+      const Vec<D> d = settings.domain.displacement(xa, particles.position.col(b));
+      grad_c += volume[b] * (kernel.gradient_factor(d.norm()) * d);
+    }
     const double diffusivity = settings.shifting_coefficient * h * particles.velocity.col(a).norm() * dt;
     Vec<D> dr = -diffusivity * grad_c;
     if (particles.free_surface[a] && grad_c.squaredNorm() > 0.0) {
@@ -41,9 +46,9 @@ void shift_particles(ParticleSet<D>& particles, NeighbourList<D>& neighbours,
   }
 }
 
-template void shift_particles<2>(ParticleSet<2>&, NeighbourList<2>&, const SimulationSettings<2>&,
+template void shift_particles<2>(ParticleSet<2>&, const NeighbourList<2>&, const SimulationSettings<2>&,
                                  const Kernel<2>&, const Eigen::VectorXd&, const std::vector<Mat<2>>&, double);
-template void shift_particles<3>(ParticleSet<3>&, NeighbourList<3>&, const SimulationSettings<3>&,
+template void shift_particles<3>(ParticleSet<3>&, const NeighbourList<3>&, const SimulationSettings<3>&,
                                  const Kernel<3>&, const Eigen::VectorXd&, const std::vector<Mat<3>>&, double);
 
 }  // namespace fibresph

@@ -11,7 +11,7 @@
 namespace fibresph {
 
 template <int D>
-void shift_particles(ParticleSet<D>& particles, NeighbourList<D>& neighbours,
+void shift_particles(ParticleSet<D>& particles, const NeighbourList<D>& neighbours,
                      const SimulationSettings<D>& settings, const Kernel<D>& kernel,
                      const Eigen::VectorXd& volume, const std::vector<Mat<D>>& velocity_gradient,
                      double dt);

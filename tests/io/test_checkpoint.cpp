@@ -3,6 +3,7 @@
 // stopping and resuming runs: test_resume.cpp.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "io/checkpoint.hpp"
@@ -122,6 +123,7 @@ TEST(Checkpoint, CarriesTheKeptMultigridSoAResumedRunGoesOnBitForBit) {
   const fs::path dir = scratch("checkpoint_multigrid");
   const SimulationState state = sim->state();
   ASSERT_FALSE(state.pressure_preconditioner.empty()) << "no PPE hierarchy kept: the test would test nothing";
+  ASSERT_FALSE(state.viscous_preconditioner.empty()) << "no viscous hierarchy kept: the test would test nothing";
   write_checkpoint(dir / "a.ckpt", "square", sim->particles(), state);
   auto back = read_checkpoint<2>(dir / "a.ckpt");
   EXPECT_EQ(back.state.pressure_preconditioner.value, state.pressure_preconditioner.value);
@@ -154,14 +156,24 @@ std::string refusal(const fs::path& path, int dimension = 2) {
 // A kept matrix whose rows or columns do not fit would send hypre past its arrays: refused.
 TEST(Checkpoint, AKeptMatrixThatIsNotWholeIsRefused) {
   auto sim = casting_after_steps(1);
-  SimulationState state = sim->state();
-  state.pressure_preconditioner = {};
-  state.pressure_preconditioner.row_start = {0, 2, 3};
-  state.pressure_preconditioner.column = {0, 1, 2};  // column 2 of a 2-row matrix
-  state.pressure_preconditioner.value = {4.0, -1.0, 4.0};
   const fs::path dir = scratch("checkpoint_kept_matrix");
-  write_checkpoint(dir / "bad.ckpt", "square", sim->particles(), state);
-  EXPECT_NE(refusal(dir / "bad.ckpt").find("not a whole 2-row matrix"), std::string::npos) << refusal(dir / "bad.ckpt");
+  const auto refused = [&](std::vector<int> start, std::vector<int> column, std::vector<double> value) {
+    SimulationState state = sim->state();
+    state.pressure_preconditioner = {};
+    state.pressure_preconditioner.row_start = std::move(start);
+    state.pressure_preconditioner.column = std::move(column);
+    state.pressure_preconditioner.value = std::move(value);
+    write_checkpoint(dir / "bad.ckpt", "square", sim->particles(), state);
+    return refusal(dir / "bad.ckpt");
+  };
+  const std::string whole = "not a whole 2-row matrix";
+  EXPECT_NE(refused({0, 2, 3}, {0, 1, 2}, {4, -1, 4}).find(whole), std::string::npos);  // column 2 of 2 rows
+  EXPECT_NE(refused({0, 2, 3}, {0, 1, 0}, {4, -1, 4}).find(whole), std::string::npos);  // row 1 without its diagonal first
+  EXPECT_NE(refused({0, 2, 2}, {0, 1}, {4, -1}).find(whole), std::string::npos);        // an empty row
+  EXPECT_NE(refused({0, 3, 2}, {0, 1, 1}, {4, -1, 4}).find(whole), std::string::npos);  // rows out of order
+  EXPECT_NE(refused({0, 2, 4}, {0, 1, 1}, {4, -1, 4}).find(whole), std::string::npos);  // fewer entries than rows say
+  EXPECT_NE(refused({0, 1, 2}, {0, 1}, {4, NAN}).find("non-finite"), std::string::npos);
+  EXPECT_EQ(refused({0, 2, 3}, {0, 1, 1}, {4, -1, 4}), "accepted");  // a whole one passes
   fs::remove_all(dir);
 }
 

@@ -125,6 +125,34 @@ TEST(Resume, SigtermStopsWithACheckpointAndExit130AndResumeFinishesTheRun) {
   fs::remove_all(dir);
 }
 
+// A stop between frames: its checkpoint carries amg_pcg's kept hierarchies (a frame's carries
+// none: they start afresh at each frame), and the run resumed from it ends bit for bit as the
+// uninterrupted one. SIGTERM comes a little after the frame at 0.1 s; should it land on a
+// frame's step, whose checkpoint carries nothing, the run is stopped again, at most three times.
+TEST(Resume, StoppedBetweenFramesResumesWithTheKeptHierarchiesBitForBit) {
+  const fs::path dir = scratch("resume_between"), whole = testing::casting_run_folder();
+  const fs::path stopped = dir / "stopped";
+  bool carries = false;
+  for (int attempt = 0; attempt < 3 && !carries; ++attempt) {
+    fs::remove_all(stopped);
+    const pid_t pid = spawn(FIBRESPH_BINARY " run " + casting_run_scene() + " --out " + stopped.string() + casting_run_options);
+    ASSERT_GT(pid, 0);
+    while (!lists_time(stopped / "particles.pvd", 0.1)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    ::kill(pid, SIGTERM);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 130);
+    const auto newest = read_checkpoint<2>(CheckpointStore(stopped).list().front());
+    carries = !newest.state.pressure_preconditioner.empty() || !newest.state.viscous_preconditioner.empty();
+  }
+  ASSERT_TRUE(carries) << "three stops, none between frames with a hierarchy kept: the test tested nothing";
+  ASSERT_EQ(shell(FIBRESPH_BINARY " resume " + stopped.string() + " --threads 1 --quiet"), 0);
+  expect_same_particles(last_frame(whole), last_frame(stopped));
+  EXPECT_EQ(read_csv(stopped / "metrics.csv").rows.size(), read_csv(whole / "metrics.csv").rows.size());
+  fs::remove_all(dir);
+}
+
 // A full disk, simulated by a file-size limit (ulimit -f): metrics.csv grows past it in the middle
 // of a run. The run ends with exit 4 and says so; every frame listed and the newest checkpoint
 // read back whole, and resume finishes the run once there is room. The limit, 200 blocks of 512
