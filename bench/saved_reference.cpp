@@ -65,6 +65,11 @@ std::vector<std::string> differing_scene_keys(const nlohmann::json& run, const n
   for (const auto& change : nlohmann::json::diff(expected, run)) {
     const std::string key = change.at("path").get<std::string>();
     if (key == "/pressure/solver" || key == "/viscosity/solver") continue;
+    // A solver tolerance as tight as the one asked for, or tighter: the same answer, closer
+    // (the defaults' tolerances have loosened since a reference was saved).
+    if ((key == "/pressure/tolerance" || key == "/viscosity/tolerance") && change.at("op") == "replace" &&
+        change.at("value").get<double>() <= expected.at(nlohmann::json::json_pointer(key)).get<double>())
+      continue;
     // A key the reference's program did not have yet (the schema grew since it was saved): the
     // run takes its default, the reference ran without it.
     if (change.at("op") == "remove") continue;
@@ -79,7 +84,7 @@ void check_reference_scene(const std::string& source, const nlohmann::json& run,
   std::string list;
   for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
   throw std::runtime_error("reference run '" + source + "' differs from the reference's scene in " + list +
-                           " (only pressure.solver and viscosity.solver may differ; resolution.r0 must be the reference's, " +
+                           " (only pressure.solver and viscosity.solver may differ, and the solvers' tolerances where the reference's are tighter; resolution.r0 must be the reference's, " +
                            expected["resolution"]["r0"].dump() + " m)");
 }
 

@@ -16,9 +16,10 @@
 namespace fibresph::bench {
 
 // JSON pointers of the keys where a reference run's resolved scene differs from the one the bench
-// expects, leaving out the two solvers (they change how exactly the same equations are solved, not
-// the reference's physics) and keys newer than the reference (the bench's scene has them, a
-// reference saved before they existed does not: it ran without them).
+// expects, leaving out the two solvers and their tolerances where the reference's are as tight or
+// tighter (they change how exactly the same equations are solved, not the reference's physics)
+// and keys newer than the reference (the bench's scene has them, a reference saved before they
+// existed does not: it ran without them).
 std::vector<std::string> differing_scene_keys(const nlohmann::json& run, const nlohmann::json& expected);
 
 // Throws std::runtime_error naming `source` and the keys when the scenes differ in more than the solvers.

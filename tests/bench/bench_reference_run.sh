@@ -54,6 +54,21 @@ errors_are_round_off casting default
 "$bench" --cases peer_dam_break --variants amg_one_sweep_alpha0.1 --threads 1 --levels 0.0948 --reference 0.0948 \
   --csv "$dir/bench.csv" --plots "$dir/plot-" --reference-run "$dir/saved/peer_dam_break_r0_94.8mm.json" > "$dir/out.txt"
 errors_are_round_off peer_dam_break amg_one_sweep_alpha0.1
+# A saved reference whose viscous tolerance is tighter than the bench's serves (the same answer,
+# closer); a looser one is refused.
+peer_saved=$dir/saved/peer_dam_break_r0_94.8mm.json
+sed '/"viscosity": {/,/"tolerance"/ s/"tolerance": [-+.0-9e]*/"tolerance": 1e-09/' "$peer_saved" > "$dir/tighter.json"
+grep -q '"tolerance": 1e-09' "$dir/tighter.json"
+"$bench" --cases peer_dam_break --variants amg_one_sweep_alpha0.1 --threads 1 --levels 0.0948 --reference 0.0948 \
+  --csv "$dir/bench.csv" --plots "$dir/plot-" --reference-run "$dir/tighter.json" > "$dir/out.txt"
+errors_are_round_off peer_dam_break amg_one_sweep_alpha0.1
+sed '/"viscosity": {/,/"tolerance"/ s/"tolerance": [-+.0-9e]*/"tolerance": 0.001/' "$peer_saved" > "$dir/looser.json"
+if "$bench" --cases peer_dam_break --variants amg_one_sweep_alpha0.1 --threads 1 --levels 0.0948 --reference 0.0948 \
+  --csv "$dir/bench.csv" --plots "$dir/plot-" --reference-run "$dir/looser.json" > "$dir/out.txt" 2> "$dir/err.txt"; then
+  echo "accepted a reference with a looser viscous tolerance"
+  exit 1
+fi
+grep -q "differs from the reference's scene in /viscosity/tolerance" "$dir/err.txt" || { cat "$dir/err.txt"; exit 1; }
 expect_refused() {
   local pattern=$1
   shift
