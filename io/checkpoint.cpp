@@ -105,7 +105,6 @@ void put_preconditioner(Writer& w, const KeptPreconditioner& kept) {
   w.put_vector(kept.value);
   w.put_vector(kept.fresh_iterations);
   w.put<std::int32_t>(kept.extra_iterations);
-  w.put<std::uint8_t>(kept.stale);
 }
 
 std::uint32_t crc_of(const std::string& bytes) {
@@ -204,7 +203,6 @@ void get_preconditioner(Reader& r, KeptPreconditioner& kept) {
   r.get_vector(kept.value);
   r.get_vector(kept.fresh_iterations);
   kept.extra_iterations = r.get<std::int32_t>();
-  kept.stale = r.get<std::uint8_t>() != 0;
   if (kept.empty()) {
     if (!kept.column.empty() || !kept.value.empty()) r.fail("a kept preconditioner's matrix without rows");
     return;

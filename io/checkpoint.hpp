@@ -22,8 +22,9 @@ class CheckpointError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// 4: rigid inclusions; 5: the yield stress multiplier; 6: the solvers' kept preconditioners
-constexpr unsigned checkpoint_format_version = 6;
+// 4: rigid inclusions; 5: the yield stress multiplier; 6: the solvers' kept preconditioners;
+// 7: a kept preconditioner without its stale flag (a stale one is never kept)
+constexpr unsigned checkpoint_format_version = 7;
 
 template <int D>
 struct Checkpoint {

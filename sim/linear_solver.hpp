@@ -25,7 +25,6 @@ struct KeptPreconditioner {
   std::vector<double> value;
   std::vector<int> fresh_iterations;  // of the solves right after the build, in order
   int extra_iterations = 0;           // taken since, beyond those
-  bool stale = false;                 // to be rebuilt at the next compute
   bool empty() const { return row_start.empty(); }
   int rows() const { return empty() ? 0 : static_cast<int>(row_start.size()) - 1; }
 };

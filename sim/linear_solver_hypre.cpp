@@ -334,7 +334,7 @@ void HypreAmgPcgSolver::restore_preconditioner(const KeptPreconditioner& kept) {
   set_up_multigrid();
   fresh_iterations_ = kept.fresh_iterations;
   extra_iterations_ = kept.extra_iterations;
-  stale_ = kept.stale;
+  stale_ = false;  // only a hierarchy still in use is kept
 }
 
 }  // namespace

@@ -61,12 +61,12 @@ void make_grid(const ParticleSet<D>& particles, const Domain<D>& domain, double 
   for (int s = 0; s < n; ++s) grid.sorted_position.col(s) = particles.position.col(grid.sorted[s]);
 }
 
-// Calls visit(s) for every slot s of grid.sorted in the 3^D cells around x (each cell once, also
-// when a periodic axis has fewer than three cells). Cells are numbered with the first axis
-// fastest, so the (up to) three cells along it that a non-periodic first axis gives are one
-// contiguous run of slots: 3 runs in 2D, 9 in 3D.
+// Calls visit(first, last) for every run of slots [first, last) of grid.sorted in the 3^D cells
+// around x (each cell once, also when a periodic axis has fewer than three cells). Cells are
+// numbered with the first axis fastest, so the (up to) three cells along it that a non-periodic
+// first axis gives are one contiguous run of slots: 3 runs in 2D, 9 in 3D.
 template <int D, class Visit>
-void for_each_candidate(const CellGrid<D>& grid, const Vec<D>& x, Visit&& visit) {
+void for_each_candidate_run(const CellGrid<D>& grid, const Vec<D>& x, Visit&& visit) {
   const auto centre = grid.coords(x);
   std::array<std::array<int, 3>, D> axis_cells{};
   std::array<int, D> axis_count{};
@@ -95,7 +95,7 @@ void for_each_candidate(const CellGrid<D>& grid, const Vec<D>& x, Visit&& visit)
       c[0] = axis_cells[0][run];
       const long first = grid.linear(c);
       const long last = grid.periodic[0] ? first : first + axis_count[0] - 1;
-      for (int s = grid.cell_start[first]; s < grid.cell_start[last + 1]; ++s) visit(s);
+      if (grid.cell_start[first] < grid.cell_start[last + 1]) visit(grid.cell_start[first], grid.cell_start[last + 1]);
     }
     int k = 1;
     while (k < D && ++pick[k] == axis_count[k]) pick[k++] = 0;
@@ -103,25 +103,36 @@ void for_each_candidate(const CellGrid<D>& grid, const Vec<D>& x, Visit&& visit)
   }
 }
 
-// One row's pairs: neighbour and x_a - x_b (D values each) of every candidate within the support.
+// One row's pairs: neighbour and x_a - x_b (D values each) of every candidate within the support,
+// appended to block; returns their number. Each candidate is written and the count advanced only
+// for one within the support: about a third of the candidates are, in no order a branch could
+// learn, and the mispredicted branch cost more than the stores it saves.
 template <int D, bool Periodic>
-void find_row(int a, const ParticleSet<D>& particles, const Domain<D>& domain, const CellGrid<D>& grid,
-              double support2, std::vector<int>& neighbour, std::vector<double>& displacement) {
+int find_row(int a, const ParticleSet<D>& particles, const Domain<D>& domain, const CellGrid<D>& grid,
+             double support2, PairBlockOf<D>& block) {
   const Vec<D> xa = particles.position.col(a);
   const double* sorted_x = grid.sorted_position.data();
-  for_each_candidate(grid, xa, [&](int s) {
-    Vec<D> d;
-    if constexpr (Periodic) {
-      d = domain.displacement(xa, grid.sorted_position.col(s));
-    } else {
-      for (int k = 0; k < D; ++k) d[k] = xa[k] - sorted_x[static_cast<std::size_t>(D) * s + k];
+  const int* sorted = grid.sorted.data();
+  int count = 0;
+  for_each_candidate_run(grid, xa, [&](int first, int last) {
+    block.reserve(block.size + count + (last - first));
+    int* neighbour = block.neighbour.data() + block.size;
+    double* displacement = block.displacement.data() + static_cast<std::size_t>(D) * block.size;
+    for (int s = first; s < last; ++s) {
+      Vec<D> d;
+      if constexpr (Periodic) {
+        d = domain.displacement(xa, grid.sorted_position.col(s));
+      } else {
+        for (int k = 0; k < D; ++k) d[k] = xa[k] - sorted_x[static_cast<std::size_t>(D) * s + k];
+      }
+      const int b = sorted[s];
+      neighbour[count] = b;
+      for (int k = 0; k < D; ++k) displacement[static_cast<std::size_t>(D) * count + k] = d[k];
+      count += static_cast<int>(d.squaredNorm() < support2) & static_cast<int>(b != a);
     }
-    if (d.squaredNorm() >= support2) return;
-    const int b = grid.sorted[s];
-    if (b == a) return;
-    neighbour.push_back(b);
-    for (int k = 0; k < D; ++k) displacement.push_back(d[k]);
   });
+  block.size += count;
+  return count;
 }
 
 }  // namespace
@@ -147,18 +158,12 @@ void NeighbourList<D>::build(const ParticleSet<D>& particles, const Domain<D>& d
     const int threads = omp_get_num_threads(), t = omp_get_thread_num();
     const int first = static_cast<int>(static_cast<long>(rows) * t / threads);
     const int last = static_cast<int>(static_cast<long>(rows) * (t + 1) / threads);
-    PairBlock& block = blocks_[t];
-    block.neighbour.clear();
-    block.displacement.clear();
+    PairBlockOf<D>& block = blocks_[t];
+    block.size = 0;
     const bool periodic = std::any_of(domain.periodic.begin(), domain.periodic.end(), [](bool p) { return p; });
-    for (int a = first; a < last; ++a) {
-      const auto before = block.neighbour.size();
-      if (periodic)
-        find_row<D, true>(a, particles, domain, grid, support2, block.neighbour, block.displacement);
-      else
-        find_row<D, false>(a, particles, domain, grid, support2, block.neighbour, block.displacement);
-      offset_[a + 1] = static_cast<int>(block.neighbour.size() - before);
-    }
+    for (int a = first; a < last; ++a)
+      offset_[a + 1] = periodic ? find_row<D, true>(a, particles, domain, grid, support2, block)
+                                : find_row<D, false>(a, particles, domain, grid, support2, block);
 #pragma omp barrier
 #pragma omp single
     {
@@ -171,7 +176,7 @@ void NeighbourList<D>::build(const ParticleSet<D>& particles, const Domain<D>& d
       f_.resize(pairs);
     }
     const int start = offset_[first];
-    const int count = static_cast<int>(block.neighbour.size());
+    const int count = block.size;
     for (int i = 0; i < count; ++i) {
       const int p = start + i;
       const Vec<D> d = Eigen::Map<const Vec<D>>(block.displacement.data() + static_cast<std::size_t>(D) * i);

@@ -45,6 +45,21 @@ struct CellGrid {
   }
 };
 
+// One thread's pairs during a search: neighbour and x_a - x_b (D values each); the arrays only
+// grow, so that a run of steady particle count allocates nothing here.
+template <int D>
+struct PairBlockOf {
+  std::vector<int> neighbour;
+  std::vector<double> displacement;
+  int size = 0;  // pairs held
+  void reserve(int pairs) {
+    if (static_cast<int>(neighbour.size()) >= pairs) return;
+    const int grown = std::max(pairs, 2 * static_cast<int>(neighbour.size()));
+    neighbour.resize(grown);
+    displacement.resize(static_cast<std::size_t>(D) * grown);
+  }
+};
+
 template <int D>
 class NeighbourList {
  public:
@@ -73,11 +88,7 @@ class NeighbourList {
   CellGrid<D> grid_;
   std::vector<long> cell_of_;
   std::vector<int> fill_;
-  struct PairBlock {  // one thread's pairs during build: neighbour and x_a - x_b (D values each)
-    std::vector<int> neighbour;
-    std::vector<double> displacement;
-  };
-  std::vector<PairBlock> blocks_;
+  std::vector<PairBlockOf<D>> blocks_;
 };
 
 }  // namespace fibresph

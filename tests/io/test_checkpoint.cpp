@@ -191,9 +191,9 @@ TEST(Checkpoint, DamagedOrForeignFilesAreRefusedWithTheReason) {
   write_bytes(dir / "flipped.ckpt", flipped);
   EXPECT_NE(refusal(dir / "flipped.ckpt").find("checksum mismatch"), std::string::npos);
   std::string version = bytes;
-  version[8] = 7;
+  version[8] = 99;
   write_bytes(dir / "version.ckpt", version);
-  EXPECT_NE(refusal(dir / "version.ckpt").find("format version 7"), std::string::npos);
+  EXPECT_NE(refusal(dir / "version.ckpt").find("format version 99"), std::string::npos);
   write_bytes(dir / "text.ckpt", "{\"not\": \"a checkpoint\"}");
   EXPECT_NE(refusal(dir / "text.ckpt").find("not a fibresph checkpoint"), std::string::npos);
   EXPECT_NE(refusal(good, 3).find("a 2D checkpoint, the run is 3D"), std::string::npos);
