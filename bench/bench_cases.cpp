@@ -697,9 +697,11 @@ std::vector<Variant> peer_variants(const std::vector<std::string>& one_sweep) {
       // The CFL bound on the spray too (time.spray_coefficient = alpha1, the paper's eq. 12 on
       // every particle): what the spray's own bound saves, and what it costs in error.
       {"default_alpha0.3_cfl_on_spray", {"time.alpha1=0.3", "time.spray_coefficient=0.3"}},
-      // The PPE's tolerance, 1e-8 by default, a hundred times looser.
-      {"default_tol1e-6", {"pressure.tolerance=1e-6"}},
-      {"default_alpha0.3_tol1e-6", {"time.alpha1=0.3", "pressure.tolerance=1e-6"}},
+      // The PPE's tolerance in flow, 1e-5 by default: as tight as in a calm step (1e-8, the
+      // default before session 30), and looser.
+      {"flow_tol1e-8", {"pressure.flow_tolerance=1e-8"}},
+      {"flow_tol1e-6", {"pressure.flow_tolerance=1e-6"}},
+      {"flow_tol1e-4", {"pressure.flow_tolerance=1e-4"}},
       // No Laplacian correction at all (the reference's settings).
       {"amg_one_sweep", one_sweep},
       // The reference's settings: no Laplacian correction, the paper's CFL coefficient.

@@ -377,14 +377,15 @@ std::vector<KeySpec> pressure_keys() {
   const auto solvers = linear_solver_names();
   return {
       choice("pressure.solver", "amg_pcg", solvers, "Linear solver of the pressure Poisson equation. amg_pcg (hypre's multigrid-preconditioned CG, whose iterations stay near constant as N grows) is the fastest at every size measured, from 225 unknowns on; it keeps its hierarchy from step to step, and a checkpoint carries it, so a resumed run goes on bit for bit (docs/benchmarks.md, \"Issue 25: amg_pcg by default\"). cg_ichol's cost grows as N^1.5."),
-      positive("pressure.tolerance", 1e-8, "-", "Relative residual of the PPE solve.", 1e-2),
+      positive("pressure.tolerance", 1e-8, "-", "Relative residual of the PPE solve in a calm step (the mix's rms speed below pressure.calm_speed): at rest the solve's residual is what moves the mix (a hydrostatic tank in 3D: a spurious speed of 7e-5 sqrt(g H) at 1e-8, 6e-4 at 1e-6).", 1e-2),
+      positive("pressure.flow_tolerance", 1e-5, "-", "Relative residual of the PPE solve in flow (rms speed at least pressure.calm_speed; never tighter than pressure.tolerance): far below the discretisation's own error there. The peers' dam break at 3969 particles took 3.9 s at 1e-5 against 5.1 s at 1e-8 on 2 threads, the front's arrival 2.1 % and 2.0 % off the reference (docs/benchmarks.md, \"Issue 25: the PPE's tolerance in flow\").", 1e-2),
       integer("pressure.max_iterations", 2000, 1, 1000000, "Iteration limit of a Krylov PPE solve."),
       pressure_scheme_key(),
       registry_choice("pressure.gradient", pressure_gradients(), "Pressure gradient of the corrector (eq. 10):",
                       "adaptive with pressure.scheme = carried and symmetric otherwise (pressure.scheme = incremental always "
                       "uses corrected)"),
       positive("pressure.calm_speed", 0.01, "m/s",
-               "pressure.gradient = adaptive: the mix's rms speed below which the corrector takes the corrected gradient; it goes back to the symmetric one above three times this speed."),
+               "The mix's rms speed below which a step is calm: the PPE solves to pressure.tolerance instead of pressure.flow_tolerance, and with pressure.gradient = adaptive the corrector takes the corrected gradient (it goes back to the symmetric one above three times this speed)."),
       derived_number("pressure.volume_relaxation", "s",
                      "Density invariance (Asai et al. 2012): the PPE also relaxes each particle's packing towards the rest lattice's with this relaxation time (at most half the error per step), so that a free-surface body keeps its volume; where a free surface truncates the support only compression counts (sim/volume_correction.hpp). 0 = off. Default 0.01 s with pressure.scheme = carried (its corrected gradient grows round-off without it), 0 otherwise.", 0.0),
       boolean("pressure.clamp_tension", true,

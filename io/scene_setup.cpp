@@ -63,6 +63,7 @@ template <int D>
 void read_pressure_and_shifting(const json& s, SimulationSettings<D>& c) {
   const auto& p = s["pressure"];
   c.pressure_solver = {p["solver"], p["tolerance"], p["max_iterations"]};
+  c.pressure_flow_tolerance = p["flow_tolerance"];
   c.pressure_scheme = p["scheme"];
   c.pressure_steps = pressure_scheme_steps(c.pressure_scheme);
   c.pressure_gradient = pressure_gradient_from_name(p["gradient"]);

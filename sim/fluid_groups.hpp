@@ -18,13 +18,21 @@ void connected_groups(const NeighbourList<D>& neighbours, int fluid_count, std::
     while (group[a] != a) a = group[a] = group[group[a]];
     return a;
   };
+  // A root points to the smallest index of its group, so the labels do not depend on the order
+  // of the joins. a's root is found once per row and follows a's joins.
   for (int a = 0; a < fluid_count; ++a) {
     if (!joins(a)) continue;
+    int ra = root(a);
     for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) {
       const int b = neighbours.neighbour(p);
       if (b <= a || b >= fluid_count || !joins(b)) continue;  // each pair once: the list is symmetric
-      const int ra = root(a), rb = root(b);
-      if (ra != rb) group[std::max(ra, rb)] = std::min(ra, rb);
+      const int rb = root(b);
+      if (ra < rb) {
+        group[rb] = ra;
+      } else if (rb < ra) {
+        group[ra] = rb;
+        ra = rb;
+      }
     }
   }
   for (int a = 0; a < fluid_count; ++a) group[a] = root(a);

@@ -60,6 +60,11 @@ class LinearSolver {
   // Solves with the last computed matrix, as often as needed; x holds the initial guess on entry
   // (warm start for Krylov methods) and the solution on exit.
   virtual SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
+  // The same to the relative residual given instead of the settings' (the PPE in flow); a direct
+  // solver solves exactly anyway.
+  virtual SolveReport solve_to(const Eigen::VectorXd& b, Eigen::VectorXd& x, double /*tolerance*/) {
+    return solve(b, x);
+  }
 };
 
 using LinearSolverFactory = std::function<std::unique_ptr<LinearSolver>(const LinearSolverSettings&)>;

@@ -78,6 +78,10 @@ class HypreAmgPcgSolver final : public LinearSolver {
   void forget_preconditioner() override { stale_ = true; }  // rebuilt at the next compute
 
   SolveReport solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    return solve_to(b, x, settings_.tolerance);
+  }
+  SolveReport solve_to(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) override {
+    tolerance_ = tolerance;
     SolveReport report;
     if (n_ == 0) {
       report.converged = true;
@@ -231,6 +235,7 @@ class HypreAmgPcgSolver final : public LinearSolver {
   }
 
   SolveReport pcg_solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, int max_iterations) {
+    HYPRE_PCGSetTol(pcg_, tolerance_);
     HYPRE_PCGSetMaxIter(pcg_, max_iterations);
     set(b_, b);
     set(x_, x);  // warm start
@@ -242,7 +247,7 @@ class HypreAmgPcgSolver final : public LinearSolver {
     SolveReport report;
     report.iterations = iterations;
     report.residual = relative_residual(*matrix_, b, x);
-    report.converged = std::isfinite(report.residual) && report.residual <= 10.0 * settings_.tolerance;
+    report.converged = std::isfinite(report.residual) && report.residual <= 10.0 * tolerance_;
     return report;
   }
 
@@ -280,6 +285,7 @@ class HypreAmgPcgSolver final : public LinearSolver {
   }
 
   LinearSolverSettings settings_;
+  double tolerance_ = 0.0;  // of the solve under way (solve_to)
   const SparseMatrix* matrix_ = nullptr;
   HYPRE_BigInt n_ = 0;
   std::vector<HYPRE_BigInt> rows_;

@@ -11,7 +11,7 @@ namespace {
 template <class Preconditioner>
 class ConjugateGradientSolver final : public LinearSolver {
  public:
-  explicit ConjugateGradientSolver(const LinearSolverSettings& settings) {
+  explicit ConjugateGradientSolver(const LinearSolverSettings& settings) : tolerance_(settings.tolerance) {
     cg_.setTolerance(settings.tolerance);
     cg_.setMaxIterations(settings.max_iterations);
   }
@@ -33,8 +33,15 @@ class ConjugateGradientSolver final : public LinearSolver {
     report.converged = cg_.info() == Eigen::Success && std::isfinite(report.residual);
     return report;
   }
+  SolveReport solve_to(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) override {
+    cg_.setTolerance(tolerance);
+    const SolveReport report = solve(b, x);
+    cg_.setTolerance(tolerance_);
+    return report;
+  }
 
  private:
+  double tolerance_;  // the settings'
   const SparseMatrix* matrix_ = nullptr;
   Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Preconditioner> cg_;
 };

@@ -17,7 +17,8 @@ PressureProjection<D>::PressureProjection(const SimulationSettings<D>& settings)
       solver_(make_linear_solver(settings.pressure_solver)),
       volume_correction_(Kernel<D>(settings.kernel, settings.h()), settings.r0, settings.volume_relaxation),
       symmetric_(settings.symmetric_pressure_gradient()),
-      laplacian_correction_(settings.laplacian_correction) {}
+      laplacian_correction_(settings.laplacian_correction),
+      tolerance_(settings.pressure_solver.tolerance) {}
 
 template <int D>
 template <class PairTerm>
@@ -231,7 +232,7 @@ void PressureProjection<D>::solve_sweeps(const StepContext<D>& step, const VecAr
       previous_ = solution_;
     }
     if (any_closed_) make_compatible(rhs_, n);
-    const SolveReport solve = solver_->solve(rhs_, solution_);
+    const SolveReport solve = solver_->solve_to(rhs_, solution_, tolerance_);
     report.iterations += solve.iterations;
     report.residual = solve.residual;
     report.converged = solve.converged;

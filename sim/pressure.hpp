@@ -56,6 +56,8 @@ class PressureProjection {
   // Whether this step's solve takes the deferred Laplacian correction's sweeps (Stepper decides:
   // pressure.laplacian_correction_speed).
   void use_laplacian_correction(bool on) { laplacian_correction_ = on; }
+  // The relative residual of this step's solves (Stepper decides: pressure.flow_tolerance).
+  void use_tolerance(double tolerance) { tolerance_ = tolerance; }
   bool symmetric_gradient() const { return symmetric_; }
 
   void correct(const StepContext<D>& step, const VecArray<D>& u_star);
@@ -111,6 +113,7 @@ class PressureProjection {
   void make_compatible(Eigen::VectorXd& rhs, int fluid_count);
   std::vector<int> closed_group_;
   bool laplacian_correction_ = false;
+  double tolerance_;
   std::vector<int> group_;         // classify_groups' scratch, kept from step to step
   std::vector<char> group_open_;
   bool any_closed_ = false;

@@ -113,6 +113,17 @@ void Stepper<D>::choose_laplacian_correction(double rms) {
                                      (below == 0.0 || (free_surface_count_ > 0 && rms < below)));
 }
 
+// The PPE's residual is what holds a mix at rest still: there its error is the spurious current
+// (a hydrostatic tank in 3D, pressure.tolerance 1e-8 against 1e-6: 7e-5 against 6e-4 sqrt(g H)).
+// In flow it is far below the discretisation's own error, and the peers' dam break ran 22 %
+// faster at 1e-5 for the same front (docs/benchmarks.md, "Issue 25: the PPE's tolerance in flow").
+template <int D>
+void Stepper<D>::choose_pressure_tolerance(double rms) {
+  pressure_.use_tolerance(rms < settings_.calm_speed ? settings_.pressure_solver.tolerance
+                                                     : std::max(settings_.pressure_flow_tolerance,
+                                                                settings_.pressure_solver.tolerance));
+}
+
 template <int D>
 StepReport Stepper<D>::step(double max_dt, double limit_scale) {
   StepReport report;
@@ -132,6 +143,7 @@ StepReport Stepper<D>::step(double max_dt, double limit_scale) {
   const double rms = rms_speed();
   choose_pressure_gradient(rms);
   choose_laplacian_correction(rms);
+  choose_pressure_tolerance(rms);
   report.limits = time_step(settings_, speeds.bulk, max_mu, pressure_.symmetric_gradient() ? pressure_bound() : 0.0, speeds.spray);
   const double dt = landing_step(limit_scale * report.limits.dt, max_dt);
   report.dt = dt;

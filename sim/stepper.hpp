@@ -102,6 +102,7 @@ class Stepper {
   // from three times that speed (docs/code-notes.md, "The adaptive gradient").
   void choose_pressure_gradient(double rms);
   // pressure.laplacian_correction_speed: the correction's sweeps only at a calm free surface.
+  void choose_pressure_tolerance(double rms);  // pressure.flow_tolerance in flow
   void choose_laplacian_correction(double rms);
   double rms_speed() const;  // sqrt(sum m u^2 / sum m) of the fluid particles
   // Eqs. 5, 6, 9, 10 and 11: predictor, PPE, corrector, position update.
