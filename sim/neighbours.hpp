@@ -46,9 +46,10 @@ struct CellGrid {
 };
 
 // One thread's pairs during a search: neighbour and x_a - x_b (D values each); the arrays only
-// grow, so that a run of steady particle count allocates nothing here.
+// grow, so that a run of steady particle count allocates nothing here. A cache line each: the
+// threads update their counts row by row.
 template <int D>
-struct PairBlockOf {
+struct alignas(64) PairBlockOf {
   std::vector<int> neighbour;
   std::vector<double> displacement;
   int size = 0;  // pairs held
