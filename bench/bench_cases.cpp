@@ -319,6 +319,10 @@ const std::vector<Variant>& dam_break_variants() {
   static const std::vector<Variant> variants = {
       {"default", {}},
       {"implicit_viscosity", {"viscosity.scheme=implicit"}},
+      // A larger CFL coefficient (the peers' dam break runs in 0.66 times the steps at 0.5), and
+      // the PPE's tolerance in flow as tight as at rest (the default before session 30).
+      {"alpha0.5", {"time.alpha1=0.5"}},
+      {"flow_tol1e-8", {"pressure.flow_tolerance=1e-8"}},
       {"amg_pcg", {"pressure.solver=amg_pcg"}},
       {"amg_one_sweep", {"pressure.solver=amg_pcg", "pressure.laplacian_correction=false"}},
       {"cholmod", {"pressure.solver=cholmod"}}};
