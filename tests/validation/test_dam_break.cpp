@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "postproc/surge_front.hpp"
 #include "support/scene_runner.hpp"
@@ -70,6 +72,60 @@ TEST(DamBreak, RunsThroughTheImpactAndRunUpToOneSecondLosingEnergy) {
   std::printf("dam break to 1 s: peak energy %.4f, final %.4f of the initial\n", highest / start, end / start);
   EXPECT_LE(highest, 1.005 * start);
   EXPECT_LT(end, 0.8 * start);
+}
+
+// The PPE's tolerance follows the flow (sim/stepper.cpp choose_pressure_tolerance): a calm step
+// (rms speed below pressure.calm_speed) solves to pressure.tolerance, where the residual is the
+// spurious current of a mix at rest, a step in flow to pressure.flow_tolerance. The column at
+// release is calm, then falls; the same run with the flow tolerance as tight as the calm one
+// must take more iterations in flow, and both must meet the tolerance of each step.
+TEST(DamBreak, ThePpeSolvesToTheCalmToleranceAtRestAndTheFlowToleranceInFlow) {
+  struct Solves {
+    int calm = 0, flowing = 0;
+    long flow_iterations = 0;
+    double worst_calm = 0.0, worst_flowing = 0.0;
+  };
+  const auto run = [](const std::string& flow_tolerance) {
+    auto sim = testing::make_simulation<2>("dam_break_2d.json", {"pressure.flow_tolerance=" + flow_tolerance});
+    const double calm_speed = sim->settings().calm_speed;
+    Solves solves;
+    double rms = 0.0;  // at the start of each step: what the stepper decides by
+    for (int k = 0; k < 60; ++k) {
+      sim->step(1.0);
+      const StepRecord& r = sim->last_record();
+      if (rms < calm_speed) {
+        ++solves.calm;
+        solves.worst_calm = std::max(solves.worst_calm, r.ppe_residual);
+      } else {
+        ++solves.flowing;
+        solves.flow_iterations += r.ppe_iterations;
+        solves.worst_flowing = std::max(solves.worst_flowing, r.ppe_residual);
+      }
+      rms = r.rms_speed;
+    }
+    return solves;
+  };
+  const Solves loose = run("1e-5"), tight = run("1e-8");
+  ASSERT_GT(loose.calm, 0);
+  ASSERT_GT(loose.flowing, 20);
+  EXPECT_LE(loose.worst_calm, 1e-7);  // pressure.tolerance 1e-8, and hypre's 10x allowance
+  EXPECT_LE(tight.worst_flowing, 1e-7);
+  EXPECT_LE(loose.worst_flowing, 1e-4);
+  EXPECT_GT(loose.worst_flowing, 1e-7) << "the flow's solves met the calm tolerance: the switch did nothing";
+  EXPECT_LT(loose.flow_iterations, tight.flow_iterations);
+  // A tank at rest is calm in every step: its solves meet the calm tolerance, which they would
+  // not at the flow's (the check can fail).
+  const auto worst_at_rest = [](const std::vector<std::string>& overrides) {
+    auto sim = testing::make_simulation<2>("hydrostatic_tank_2d.json", overrides);  // the plain scheme: each step solves for the whole pressure
+    double worst = 0.0;
+    for (int k = 0; k < 20; ++k) {
+      sim->step(1.0);
+      worst = std::max(worst, sim->last_record().ppe_residual);
+    }
+    return worst;
+  };
+  EXPECT_LE(worst_at_rest({"pressure.scheme=plain"}), 1e-7);
+  EXPECT_GT(worst_at_rest({"pressure.scheme=plain", "pressure.tolerance=1e-5"}), 1e-7);
 }
 
 }  // namespace
