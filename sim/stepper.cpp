@@ -115,8 +115,9 @@ void Stepper<D>::choose_laplacian_correction(double rms) {
 
 // The PPE's residual is what holds a mix at rest still: there its error is the spurious current
 // (a hydrostatic tank in 3D, pressure.tolerance 1e-8 against 1e-6: 7e-5 against 6e-4 sqrt(g H)).
-// In flow it is far below the discretisation's own error, and the peers' dam break ran 22 %
-// faster at 1e-5 for the same front (docs/benchmarks.md, "Issue 25: the PPE's tolerance in flow").
+// In flow it is far below the discretisation's own error: the peers' dam break took 3.96 against
+// 4.84 ms a step at 1e-5 for the same front (docs/benchmarks.md, "Issue 25: the neighbour
+// search, the PPE's tolerance in flow, the Picard sweeps").
 template <int D>
 void Stepper<D>::choose_pressure_tolerance(double rms) {
   pressure_.use_tolerance(rms < settings_.calm_speed ? settings_.pressure_solver.tolerance
