@@ -166,6 +166,7 @@ class HypreAmgPcgSolver final : public LinearSolver {
     HYPRE_Int* first = hypre_CSRMatrixI(diag);
     HYPRE_Int* columns = hypre_CSRMatrixJ(diag);
     HYPRE_Complex* values = hypre_CSRMatrixData(diag);
+#pragma omp parallel for schedule(static)
     for (HYPRE_Int r = 0; r < n_; ++r) {
       const int begin = row_start[r], end = row_start[r + 1];
       first[r] = begin;

@@ -139,6 +139,8 @@ void PressureProjection<D>::assemble(const StepContext<D>& step, const VecArray<
   matrix_.resize(n, n);
   int* start = matrix_.outerIndexPtr();
   start[0] = 0;
+  // Each row's entries counted in parallel, then summed into the row starts.
+#pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     int entries = 1;
     if (!dirichlet[a])
@@ -146,8 +148,9 @@ void PressureProjection<D>::assemble(const StepContext<D>& step, const VecArray<
         const int b = neighbours.neighbour(p);
         entries += b < n && !dirichlet[b];
       }
-    start[a + 1] = start[a] + entries;
+    start[a + 1] = entries;
   }
+  for (int a = 0; a < n; ++a) start[a + 1] += start[a];
   matrix_.resizeNonZeros(start[n]);
   base_rhs_.resize(n);
   solution_.resize(n);

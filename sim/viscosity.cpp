@@ -134,11 +134,14 @@ void ViscousPredictor<D>::assemble(const StepContext<D>& step) {
   matrix_.resize(unknowns, unknowns);
   int* row = matrix_.outerIndexPtr();
   row[0] = 0;
+  // Each row's entries counted in parallel, then summed into the row starts.
+#pragma omp parallel for schedule(static)
   for (int a = 0; a < n; ++a) {
     int fluid_neighbours = 0;
     for (int p = neighbours.begin(a); p < neighbours.end(a); ++p) fluid_neighbours += neighbours.neighbour(p) < n;
-    for (int k = 0; k < D; ++k) row[D * a + k + 1] = row[D * a + k] + D + fluid_neighbours;
+    for (int k = 0; k < D; ++k) row[D * a + k + 1] = D + fluid_neighbours;
   }
+  for (int r = 0; r < unknowns; ++r) row[r + 1] += row[r];
   matrix_.resizeNonZeros(row[unknowns]);
   // Eigen's sum with an exact-yield formulation's extra part (lend_solve) also needs them sorted.
   const bool sort = solver_->needs_sorted_entries() || exact_yield_;
