@@ -321,7 +321,9 @@ const std::vector<Variant>& dam_break_variants() {
       {"implicit_viscosity", {"viscosity.scheme=implicit"}},
       // A larger CFL coefficient (the peers' dam break runs in 0.66 times the steps at 0.5), and
       // the PPE's tolerance in flow as tight as at rest (the default before session 30).
+      {"alpha0.3", {"time.alpha1=0.3"}},  // the default's coefficient (the scene takes 0.2)
       {"alpha0.5", {"time.alpha1=0.5"}},
+      {"cfl_absolute", {"time.cfl_speed=absolute"}},  // the paper's V_max (the default before session 31)
       {"flow_tol1e-8", {"pressure.flow_tolerance=1e-8"}},
       {"amg_pcg", {"pressure.solver=amg_pcg"}},
       {"amg_one_sweep", {"pressure.solver=amg_pcg", "pressure.laplacian_correction=false"}},
@@ -698,9 +700,13 @@ std::vector<Variant> peer_variants(const std::vector<std::string>& one_sweep) {
       {"default_alpha0.3", {"time.alpha1=0.3"}},
       {"default_alpha0.4", {"time.alpha1=0.4"}},
       {"default_alpha0.5", {"time.alpha1=0.5"}},
-      // The CFL bound on the spray too (time.spray_coefficient = alpha1, the paper's eq. 12 on
-      // every particle): what the spray's own bound saves, and what it costs in error.
-      {"default_alpha0.3_cfl_on_spray", {"time.alpha1=0.3", "time.spray_coefficient=0.3"}},
+      // The paper's V_max in eq. 12 (each particle's own speed, not its speed relative to its
+      // neighbours; the default before session 31), and that on the spray too (the reach bound at
+      // alpha1): what the relative speed and the spray's exemption save, and what they cost.
+      {"cfl_absolute", {"time.cfl_speed=absolute"}},
+      {"cfl_absolute_on_spray", {"time.cfl_speed=absolute", "time.reach_coefficient=0.3"}},
+      // The reach bound tighter: each particle moves at most half a spacing a step.
+      {"reach0.5", {"time.reach_coefficient=0.5"}},
       // The PPE's tolerance in flow, 1e-5 by default: as tight as in a calm step (1e-8, the
       // default before session 30), and looser.
       {"flow_tol1e-8", {"pressure.flow_tolerance=1e-8"}},
@@ -708,12 +714,12 @@ std::vector<Variant> peer_variants(const std::vector<std::string>& one_sweep) {
       {"flow_tol1e-4", {"pressure.flow_tolerance=1e-4"}},
       // No Laplacian correction at all (the reference's settings).
       {"amg_one_sweep", one_sweep},
-      // The reference's settings: no Laplacian correction, the paper's CFL coefficient.
-      {"amg_one_sweep_alpha0.1", joined(one_sweep, {"time.alpha1=0.1"})},
+      // The reference's settings: no Laplacian correction, the paper's CFL bound (0.1 r0 / V_max).
+      {"amg_one_sweep_alpha0.1", joined(one_sweep, {"time.alpha1=0.1", "time.cfl_speed=absolute"})},
       {"ic_cg", {"pressure.solver=cg_ichol"}},
       {"ic_cg_corrected_every_step", old_defaults, false, corrected_finest},
       // The defaults of the session before amg_pcg and alpha1 = 0.3 became them (commit 2f2adfe).
-      {"defaults_at_2f2adfe", {"pressure.solver=cg_ichol", "viscosity.solver=cg_ichol", "time.alpha1=0.1"}, false,
+      {"defaults_at_2f2adfe", {"pressure.solver=cg_ichol", "viscosity.solver=cg_ichol", "time.alpha1=0.1", "time.cfl_speed=absolute"}, false,
        corrected_finest},
       {"cholmod", {"pressure.solver=cholmod"}, false, corrected_finest}};
 }
@@ -726,10 +732,10 @@ std::vector<Measurement> peer_dam_break(const Options& options) {
   // The reference is run as amg_one_sweep, without the deferred Laplacian correction: it re-solves
   // the PPE up to 20 times a step and did not make this flow more accurate (docs/benchmarks.md, the
   // session-7 table: run-up 6.4 % off with it, 5.3 % without), and at 80 000 particles it would
-  // take hours more. Its CFL coefficient is the paper's 0.1, a third of the default's steps (the
-  // saved reference was run so, when that was the scene's).
+  // take hours more. Its CFL bound is the paper's, 0.1 r0 / V_max on each particle's own
+  // speed (the saved reference was run so, when that was the scene's).
   const std::vector<std::string> one_sweep = {"pressure.solver=amg_pcg", "pressure.laplacian_correction=false"};
-  const PeerResult ref = peer_reference(options, joined(one_sweep, {"time.alpha1=0.1"}), reference_r0, ref_row);
+  const PeerResult ref = peer_reference(options, joined(one_sweep, {"time.alpha1=0.1", "time.cfl_speed=absolute"}), reference_r0, ref_row);
   std::vector<Measurement> rows{ref_row};
   const std::vector<Variant> variants = peer_variants(one_sweep);
   const auto measured = sweep("peer_dam_break", options, variants, levels, [&](const Variant& variant, double r0, int t) {

@@ -328,8 +328,9 @@ std::vector<KeySpec> mix_keys() {
 std::vector<KeySpec> time_and_output_keys() {
   return {
       positive("time.end", json(), "s", "Simulated time at which the run ends."),
-      positive("time.alpha1", 0.3, "-", "CFL coefficient of paper eq. 12: dt <= alpha1 r0 / V_max (the paper takes 0.1). 0.3 is the largest measured that costs no accuracy: the 2D slump deposit ends 1.85 r0 off lubrication's profile at 0.3 as at 0.1 (1.88 r0), and 2.44 r0 off at 0.4, past its test's 2 r0; the peers' dam break front arrives 2.0 % late at 0.3, 2.3 % at 0.1, in a third of the steps; every hard case runs to its end at 0.3 and 0.4 (docs/benchmarks.md, \"Issue 25: amg_pcg by default\").", 1.0),
-      positive("time.spray_coefficient", 1.0, "-", "CFL coefficient of spray, the surface particles with no wall and no particle of unknown pressure within the support (they fly ballistically): dt <= c r0 / V_spray, while time.alpha1 bounds the rest; each drop moves less than the support per step, so it meets the bulk or a wall within reach. time.alpha1 here is the paper's CFL on every particle.", 2.0),
+      positive("time.alpha1", 0.3, "-", "CFL coefficient of paper eq. 12: dt <= alpha1 r0 / V, V as time.cfl_speed says (the paper takes 0.1 on each particle's own speed). 0.3 is the largest measured that costs no accuracy: the 2D slump deposit ends 1.85 r0 off lubrication's profile at 0.3 as at 0.1 (1.88 r0), and 2.44 r0 off at 0.4, past its test's 2 r0; every hard case runs to its end at 0.3 and 0.4 (docs/benchmarks.md, \"Issue 25: amg_pcg by default\"); 0.5 throws water out of the 2:1 column's tank.", 1.0),
+      registry_choice("time.cfl_speed", cfl_speeds(), "The speed V of eq. 12's CFL bound:"),
+      positive("time.reach_coefficient", 1.0, "-", "Reach bound on every particle, spray included: dt <= c r0 / |u|_max, so that a particle moves less than the support per step and meets what it closes on (the bulk, a wall beyond its support) within reach; the CFL bound of time.cfl_speed = relative does not see a body outside the support.", 2.0),
       positive("time.alpha2", 0.1, "-", "Viscous coefficient of paper eq. 12: dt <= alpha2 r0^2 rho / mu (explicit viscosity).", 1.0),
       positive("time.force_coefficient", 0.1, "-", "Body-force limit dt <= c sqrt(h / |g|); bounds dt while the mix is nearly at rest (0.25 let a settled casting blow up).", 1.0),
       positive("time.pressure_coefficient", 0.5, "-", "Pressure-wave limit dt <= c h / sqrt(2 p_max / rho) of the symmetric pressure gradient (pressure.gradient = symmetric, pressure.scheme not incremental), whose pair forces act like a compressible fluid with that sound speed; it binds at fine r0, where it is smaller than the CFL and body-force limits (without it the 1e6-particle dam break blew up).", 10.0),
@@ -469,6 +470,16 @@ const KeySpec* find_key(const std::string& schema_path) {
   return nullptr;
 }
 
+
+namespace {
+// A Markdown table cell: a '|' in the text (|u|, |g|) would end the cell.
+std::string table_cell(const std::string& text) {
+  std::string cell;
+  for (const char c : text) cell += c == '|' ? std::string("\\|") : std::string(1, c);
+  return cell;
+}
+}  // namespace
+
 std::string scene_schema_markdown() {
   std::ostringstream out;
   out << "# Scene format\n\n"
@@ -494,7 +505,7 @@ std::string scene_schema_markdown() {
       allowed = range.str();
     }
     out << "| `" << k.path << "` | " << type_name(k) << " | " << (k.unit.empty() ? "" : k.unit) << " | " << def
-        << " | " << allowed << " | " << k.doc << " |\n";
+        << " | " << allowed << " | " << table_cell(k.doc) << " |\n";
   }
   return out.str();
 }

@@ -121,7 +121,8 @@ void read_time_and_output(const json& s, SimulationSettings<D>& c) {
   c.rest_speed = t["rest_speed"];
   c.rest_duration = t["rest_duration"];
   c.alpha1 = t["alpha1"];
-  c.spray_coefficient = t["spray_coefficient"];
+  c.cfl_speed = cfl_speed_from_name(t["cfl_speed"]);
+  c.reach_coefficient = t["reach_coefficient"];
   c.alpha2 = t["alpha2"];
   c.force_coefficient = t["force_coefficient"];
   c.pressure_coefficient = t["pressure_coefficient"];

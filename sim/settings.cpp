@@ -17,6 +17,21 @@ ViscosityScheme viscosity_scheme_from_name(const std::string& name) {
 }
 const char* to_string(ViscosityScheme scheme) { return entry_name(viscosity_schemes(), scheme); }
 
+const std::vector<StepsEntry<CflSpeed>>& cfl_speeds() {
+  static const std::vector<StepsEntry<CflSpeed>> entries{
+      {"relative",
+       "a particle's largest speed relative to its neighbours within the support (to a wall: along its normal), and "
+       "its own speed up to the viscous speed mu / (rho r0), where the cell Reynolds number is 1: water sliding up a "
+       "wall as one body does not bound the step, a viscous mix keeps the paper's bound; spray does not count",
+       CflSpeed::relative},
+      {"absolute", "the paper's V_max, the largest speed of a particle that is not spray", CflSpeed::absolute},
+  };
+  return entries;
+}
+
+CflSpeed cfl_speed_from_name(const std::string& name) { return entry_steps(cfl_speeds(), name, "CFL speed"); }
+const char* to_string(CflSpeed speed) { return entry_name(cfl_speeds(), speed); }
+
 const std::vector<StepsEntry<PressureGradient>>& pressure_gradients() {
   static const std::vector<StepsEntry<PressureGradient>> entries{
       {"symmetric",

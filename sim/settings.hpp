@@ -24,6 +24,14 @@ const std::vector<StepsEntry<ViscosityScheme>>& viscosity_schemes();
 ViscosityScheme viscosity_scheme_from_name(const std::string& name);
 const char* to_string(ViscosityScheme scheme);
 
+// The speed V of eq. 12's CFL bound (sim/flow_speeds.hpp). relative: a particle's largest speed
+// relative to its neighbours within the support (to a wall: along its normal), and its own up to
+// the viscous speed mu / (rho r0); absolute: the paper's, each particle's own speed.
+enum class CflSpeed { relative, absolute };
+const std::vector<StepsEntry<CflSpeed>>& cfl_speeds();  // by name (time.cfl_speed)
+CflSpeed cfl_speed_from_name(const std::string& name);
+const char* to_string(CflSpeed speed);
+
 // The pressure gradient of the corrector (paper eq. 10).
 // symmetric: grad p_a = sum_b V_b (p_a + p_b) grad_a W_ab (Cummins & Rudman 1999, the form of the
 //   paper's ISPH): pair forces equal and opposite, so a positive pressure only ever pushes
@@ -155,7 +163,8 @@ struct SimulationSettings {
   double rest_speed = 0.0;
   double rest_duration = 0.2;
   double alpha1 = 0.3;        // CFL coefficient, paper eq. 12
-  double spray_coefficient = 1.0;  // dt <= c_s r0 / V_spray for spray (sim/spray.hpp); alpha1 = the paper's CFL on all
+  CflSpeed cfl_speed = CflSpeed::relative;  // V of eq. 12 (sim/flow_speeds.hpp)
+  double reach_coefficient = 1.0;  // dt <= c_r r0 / |u|_max on every particle (sim/flow_speeds.hpp)
   double alpha2 = 0.1;        // viscous coefficient, paper eq. 12 (explicit viscosity only)
   // dt <= c sqrt(h / |g|): bounds the first steps from rest, and the steps of a mix at rest
   // (docs/code-notes.md, "The body-force limit's coefficient").

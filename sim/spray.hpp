@@ -1,14 +1,14 @@
 #pragma once
 // Spray: open-surface particles with no neighbour that is a wall or carries an unknown pressure
 // (only other surface particles, or none, within the support). The PPE holds them at p = 0 and
-// no wall is near, so they fly ballistically, and eq. 12's CFL bound, alpha1 r0 / V_max, which
-// keeps a particle's move per step small against its neighbours' spacing, has nothing to protect
-// there. In a dam break the jet thrown up the far wall breaks into such drops at up to twice the
-// bulk's speed, and with the CFL on them the number of steps follows a few drops (docs/benchmarks.md,
-// "Issue 25, first steps"). Their own bound (time.spray_coefficient c_s, dt <= c_s r0 / V_spray)
-// keeps each drop's move shorter than the support: a drop closing on the bulk or a wall is within
-// reach of it for at least one step before it could arrive. Fibre ends and inclusion members are
-// never spray: a constraint or a rigid body ties them to particles beyond the support.
+// no wall is near, so they fly ballistically, and eq. 12's CFL bound, which keeps a particle's
+// move per step small against its neighbours' spacing, has nothing to protect there. In a dam
+// break the jet thrown up the far wall breaks into such drops at up to twice the bulk's speed, and
+// with the CFL on them the number of steps follows a few drops (docs/benchmarks.md, "Issue 25,
+// first steps"). So they count in no CFL speed, only in the reach bound every particle has
+// (sim/flow_speeds.hpp): a drop closing on the bulk or a wall is within reach of it for at least
+// one step before it could arrive. Fibre ends and inclusion members are never spray: a constraint
+// or a rigid body ties them to particles beyond the support.
 #include <algorithm>
 
 #include "sim/free_surface.hpp"
@@ -16,11 +16,6 @@
 #include "sim/particles.hpp"
 
 namespace fibresph {
-
-struct FlowSpeeds {
-  double bulk = 0.0;   // largest speed of the particles that are not spray
-  double spray = 0.0;  // largest speed of the spray
-};
 
 template <int D>
 bool is_spray(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours, int a) {
@@ -33,21 +28,6 @@ bool is_spray(const ParticleSet<D>& particles, const NeighbourList<D>& neighbour
     if (b >= n || particles.free_surface[b] == interior_particle) return false;
   }
   return true;
-}
-
-template <int D>
-FlowSpeeds flow_speeds(const ParticleSet<D>& particles, const NeighbourList<D>& neighbours) {
-  double bulk = 0.0, spray = 0.0;
-  const int n = particles.fluid_count;
-#pragma omp parallel for schedule(static) reduction(max : bulk, spray)
-  for (int a = 0; a < n; ++a) {
-    const double speed = particles.velocity.col(a).norm();
-    if (is_spray(particles, neighbours, a))
-      spray = std::max(spray, speed);
-    else
-      bulk = std::max(bulk, speed);
-  }
-  return {bulk, spray};
 }
 
 }  // namespace fibresph

@@ -7,7 +7,7 @@
 #include "sim/free_surface.hpp"
 #include "sim/rigid_inclusions.hpp"
 #include "sim/shifting.hpp"
-#include "sim/spray.hpp"
+#include "sim/flow_speeds.hpp"
 #include "sim/wall_clearance.hpp"
 
 namespace fibresph {
@@ -72,8 +72,8 @@ void Stepper<D>::initialise_pressure() {
   if (!settings_.pressure_in_predictor()) return;
   prepare();
   const int n = particles_.fluid_count;
-  const double max_speed = n > 0 ? particles_.velocity.leftCols(n).colwise().norm().maxCoeff() : 0.0;
-  const double dt = time_step(settings_, max_speed, settings_.rheology.max_viscosity(), 0.0).dt;
+  const FlowSpeeds speeds = flow_speeds(particles_, neighbours_, settings_);
+  const double dt = time_step(settings_, speeds.cfl, settings_.rheology.max_viscosity(), 0.0, speeds.fastest).dt;
   const VecArray<D> velocity = particles_.velocity;
   u_star_ = particles_.velocity;
   for (int a = 0; a < n; ++a) u_star_.col(a) += dt * body_acceleration(settings_, particles_, a);
@@ -139,13 +139,13 @@ StepReport Stepper<D>::step(double max_dt, double limit_scale) {
   clock_.lap(phases_.rheology);
 
   const int n = particles_.fluid_count;
-  const FlowSpeeds speeds = flow_speeds(particles_, neighbours_);
+  const FlowSpeeds speeds = flow_speeds(particles_, neighbours_, settings_);
   const double max_mu = n > 0 ? particles_.effective_viscosity.maxCoeff() : 0.0;
   const double rms = rms_speed();
   choose_pressure_gradient(rms);
   choose_laplacian_correction(rms);
   choose_pressure_tolerance(rms);
-  report.limits = time_step(settings_, speeds.bulk, max_mu, pressure_.symmetric_gradient() ? pressure_bound() : 0.0, speeds.spray);
+  report.limits = time_step(settings_, speeds.cfl, max_mu, pressure_.symmetric_gradient() ? pressure_bound() : 0.0, speeds.fastest);
   const double dt = landing_step(limit_scale * report.limits.dt, max_dt);
   report.dt = dt;
   viscous_.use_explicit(report.limits.explicit_viscosity);

@@ -1,8 +1,10 @@
 #pragma once
 // Time-step size, paper eq. 12: dt = min(alpha1 r0 / V_max, alpha2 r0^2 rho / mu), the viscous
 // limit only for explicit viscosity, plus the usual body-force limit c sqrt(h / |g|) (../shared/reference/VALIDATION.md
-// section 7), which bounds the first steps of a flow that starts from rest. V_max is the bulk's:
-// spray (sim/spray.hpp) has its own, looser bound c_s r0 / V_spray.
+// section 7), which bounds the first steps of a flow that starts from rest. V is the speed
+// time.cfl_speed names (sim/flow_speeds.hpp: by default the particles' speed relative to their
+// neighbours), and the reach bound c_r r0 / |u|_max keeps every particle's move shorter than the
+// support.
 //
 // With the symmetric pressure gradient of the corrector, -1/rho sum V_b (p_a + p_b) grad W, one more
 // (max_pressure > 0 in time_step only for a step that takes it):
@@ -22,7 +24,7 @@ namespace fibresph {
 
 struct TimeStepLimits {
   double cfl = std::numeric_limits<double>::infinity();    // eq. 12 on the bulk
-  double spray = std::numeric_limits<double>::infinity();  // c_s r0 / V_spray (sim/spray.hpp)
+  double reach = std::numeric_limits<double>::infinity();  // c_r r0 / |u|_max (sim/flow_speeds.hpp)
   double viscous = std::numeric_limits<double>::infinity();
   double force = std::numeric_limits<double>::infinity();
   double pressure = std::numeric_limits<double>::infinity();  // the symmetric gradient's wave bound
@@ -31,8 +33,8 @@ struct TimeStepLimits {
 };
 
 template <int D>
-TimeStepLimits time_step(const SimulationSettings<D>& s, double max_speed, double max_viscosity,
-                         double max_pressure, double max_spray_speed = 0.0) {
+TimeStepLimits time_step(const SimulationSettings<D>& s, double cfl_speed, double max_viscosity,
+                         double max_pressure, double fastest_speed = 0.0) {
   TimeStepLimits limits;
   if (s.viscosity_scheme != ViscosityScheme::implicit && max_viscosity > 0.0)
     limits.viscous = s.alpha2 * s.r0 * s.r0 * s.density / max_viscosity;
@@ -42,13 +44,13 @@ TimeStepLimits time_step(const SimulationSettings<D>& s, double max_speed, doubl
                                 (s.viscosity_scheme == ViscosityScheme::automatic && limits.viscous >= limits.dt);
     return limits;
   }
-  if (max_speed > 0.0) limits.cfl = s.alpha1 * s.r0 / max_speed;
-  if (max_spray_speed > 0.0) limits.spray = s.spray_coefficient * s.r0 / max_spray_speed;
+  if (cfl_speed > 0.0) limits.cfl = s.alpha1 * s.r0 / cfl_speed;
+  if (fastest_speed > 0.0) limits.reach = s.reach_coefficient * s.r0 / fastest_speed;
   const double g = s.gravity.norm();
   if (g > 0.0) limits.force = s.force_coefficient * std::sqrt(s.h() / g);
   if (max_pressure > 0.0)  // the caller passes 0 unless the step takes the symmetric gradient
     limits.pressure = s.pressure_coefficient * s.h() / std::sqrt(2.0 * max_pressure / s.density);
-  limits.dt = std::min({limits.cfl, limits.spray, limits.force, limits.pressure});
+  limits.dt = std::min({limits.cfl, limits.reach, limits.force, limits.pressure});
   if (s.max_dt > 0.0) limits.dt = std::min(limits.dt, s.max_dt);
   if (!std::isfinite(limits.dt)) limits.dt = s.output_interval;  // nothing moves and nothing pulls
   if (s.viscosity_scheme == ViscosityScheme::explicit_) {

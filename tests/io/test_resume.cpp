@@ -164,8 +164,8 @@ TEST(Resume, AWriteFailureEndsWithExit4AndLeavesWholeFiles) {
   const std::string channel = testing::example_path("poiseuille_bingham_2d.json") + " --out " + run.string() +
                               " --set resolution.r0=0.005 --set 'domain.max=[0.05,0.07]' --set 'walls.0.max=[0.05,0.05]'"
                               " --set 'fluid.0.max=[0.05,0.05]' --set time.end=3 --set output.interval=0.25 --threads 1 --quiet"
-                              // the steps, and so the rows of metrics.csv, of the CFL coefficient 0.1
-                              " --set time.alpha1=0.1";
+                              // the steps, and so the rows of metrics.csv, of the paper's CFL bound
+                              " --set time.alpha1=0.1 --set time.cfl_speed=absolute";
   FILE* pipe = popen(("ulimit -f 200; exec " FIBRESPH_BINARY " run " + channel + " 2>&1").c_str(), "r");
   std::string said;
   char buffer[4096];

@@ -14,10 +14,8 @@ struct Line {
   Line(const std::vector<double>& x, int fluid, const std::vector<std::uint8_t>& surface) {
     const int n = static_cast<int>(x.size());
     particles.position.resize(2, n);
-    particles.velocity.setZero(2, n);
     for (int i = 0; i < n; ++i) {
       particles.position.col(i) = Vec<2>(x[i], 0.0);
-      particles.velocity(0, i) = i + 1.0;  // particle i moves at i + 1 m/s
     }
     particles.kind.assign(n, ParticleKind::fluid);
     for (int i = fluid; i < n; ++i) particles.kind[i] = ParticleKind::wall;
@@ -42,9 +40,6 @@ TEST(Spray, SurfaceParticlesOutOfReachOfWallsAndPressureAreSpray) {
   EXPECT_TRUE(is_spray(p, nl, 3));
   EXPECT_TRUE(is_spray(p, nl, 4));
   EXPECT_FALSE(is_spray(p, nl, 5));  // beside a wall
-  const FlowSpeeds speeds = flow_speeds(p, nl);
-  EXPECT_DOUBLE_EQ(speeds.bulk, 6.0);   // particle 5
-  EXPECT_DOUBLE_EQ(speeds.spray, 5.0);  // particle 4
 }
 
 TEST(Spray, FibreEndsAndInclusionMembersAreNeverSpray) {

@@ -35,7 +35,7 @@ TEST(TimeStep, EachLimitIsItsFormula) {
   EXPECT_DOUBLE_EQ(limits.force, 0.25 * std::sqrt(h / 9.81));                 // c sqrt(h / |g|)
   EXPECT_DOUBLE_EQ(limits.pressure, 0.5 * h / std::sqrt(2.0 * p / 2000.0));  // c_p h / sqrt(2 p / rho)
   EXPECT_DOUBLE_EQ(limits.dt, std::min({limits.cfl, limits.force, limits.pressure}));
-  EXPECT_EQ(limits.spray, std::numeric_limits<double>::infinity());  // no spray
+  EXPECT_EQ(limits.reach, std::numeric_limits<double>::infinity());  // no fastest speed given
   // automatic: explicit viscosity only where its own limit does not bind. Here it would (5e-4 s
   // against the CFL's 1e-3 s), so the step stays at 1e-3 s and the viscous term goes implicit;
   // a thin mix (mu = 1 Pa s: 2.5e-2 s) is explicit.
@@ -44,18 +44,18 @@ TEST(TimeStep, EachLimitIsItsFormula) {
   EXPECT_TRUE(time_step(s, speed, 1.0, p).explicit_viscosity);
 }
 
-TEST(TimeStep, SprayHasItsOwnBound) {
+TEST(TimeStep, TheReachBoundHoldsEveryParticle) {
   auto s = settings();
-  s.spray_coefficient = 1.0;
-  // The bulk at 2 m/s, a drop at 8 m/s: the drop's bound is 1.0 r0 / 8, looser than the bulk's
-  // 0.2 r0 / 2, which is taken.
+  s.reach_coefficient = 1.0;
+  // Relative speeds of 2 m/s, the fastest particle at 8 m/s: its reach bound is 1.0 r0 / 8,
+  // looser than the CFL's 0.2 r0 / 2, which is taken.
   auto limits = time_step(s, 2.0, 0.0, 0.0, 8.0);
-  EXPECT_DOUBLE_EQ(limits.spray, 1.0 * 0.01 / 8.0);
+  EXPECT_DOUBLE_EQ(limits.reach, 1.0 * 0.01 / 8.0);
   EXPECT_DOUBLE_EQ(limits.dt, 0.2 * 0.01 / 2.0);
-  // A drop at 40 m/s binds.
+  // A particle at 40 m/s binds.
   EXPECT_DOUBLE_EQ(time_step(s, 2.0, 0.0, 0.0, 40.0).dt, 1.0 * 0.01 / 40.0);
-  // spray_coefficient = alpha1 is the paper's CFL on every particle.
-  s.spray_coefficient = s.alpha1;
+  // reach_coefficient = alpha1 with every particle's own speed is the paper's CFL on all.
+  s.reach_coefficient = s.alpha1;
   EXPECT_DOUBLE_EQ(time_step(s, 2.0, 0.0, 0.0, 8.0).dt, time_step(s, 8.0, 0.0, 0.0).dt);
 }
 
