@@ -704,14 +704,18 @@ std::vector<Variant> peer_variants(const std::vector<std::string>& one_sweep) {
       // neighbours; the default before session 31), and that on the spray too (the reach bound at
       // alpha1): what the relative speed and the spray's exemption save, and what they cost.
       {"cfl_absolute", {"time.cfl_speed=absolute"}},
+      // The defaults of session 30 (commit 229e8c4), which the peer's figures were last set
+      // beside: the paper's V_max and the PPE to 1e-5 in flow.
+      {"defaults_at_229e8c4", {"time.cfl_speed=absolute", "pressure.flow_tolerance=1e-5"}},
       {"cfl_absolute_on_spray", {"time.cfl_speed=absolute", "time.reach_coefficient=0.3"}},
       // The reach bound tighter: each particle moves at most half a spacing a step.
       {"reach0.5", {"time.reach_coefficient=0.5"}},
-      // The PPE's tolerance in flow, 1e-5 by default: as tight as in a calm step (1e-8, the
-      // default before session 30), and looser.
+      // The PPE's tolerance in flow, 1e-4 by default (since session 31): as tight as in a calm
+      // step (1e-8, the default before session 30), session 30's 1e-5, and looser.
       {"flow_tol1e-8", {"pressure.flow_tolerance=1e-8"}},
       {"flow_tol1e-6", {"pressure.flow_tolerance=1e-6"}},
-      {"flow_tol1e-4", {"pressure.flow_tolerance=1e-4"}},
+      {"flow_tol1e-5", {"pressure.flow_tolerance=1e-5"}},
+      {"flow_tol1e-3", {"pressure.flow_tolerance=1e-3"}},
       // No Laplacian correction at all (the reference's settings).
       {"amg_one_sweep", one_sweep},
       // The reference's settings: no Laplacian correction, the paper's CFL bound (0.1 r0 / V_max).

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "bench_cases.hpp"
+#include "sim/linear_solver.hpp"
 #include "bench_report.hpp"
 #include "saved_reference.hpp"
 #include "postproc/private_x_server.hpp"
@@ -227,6 +228,7 @@ int main(int argc, char** argv) {
   options.provenance = "fibresph-bench at commit " + context.commit + " on " + context.machine + ", " + context.date;
   std::printf("fibresph-bench on %s, commit %s, %s\n", context.machine.c_str(), context.commit.c_str(),
               context.date.c_str());
+  fibresph::start_solver_libraries();  // MPI_Init (0.29 s) in no run's time
   bench::print_header();
   options.report = bench::print_row;
   return run_cases(chosen, line, context);

@@ -350,4 +350,6 @@ std::unique_ptr<LinearSolver> make_amg_pcg_solver(const LinearSolverSettings& se
   return std::make_unique<HypreAmgPcgSolver>(settings);
 }
 
+void start_solver_libraries() { start_hypre(); }
+
 }  // namespace fibresph

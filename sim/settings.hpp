@@ -106,7 +106,7 @@ struct SimulationSettings {
   OptionValues yield_parameters;
 
   LinearSolverSettings pressure_solver{"amg_pcg", 1e-8, 2000};  // its tolerance: a calm step's
-  double pressure_flow_tolerance = 1e-5;  // the PPE's relative residual in flow (rms speed >= calm_speed)
+  double pressure_flow_tolerance = 1e-4;  // the PPE's relative residual in flow (rms speed >= calm_speed)
   std::string pressure_scheme = "plain";  // a registered scheme (sim/pressure_scheme.hpp)
   PressureSchemeSteps pressure_steps;      // what that scheme does in a step (its entry's)
   PressureGradient pressure_gradient = PressureGradient::symmetric;
