@@ -761,6 +761,43 @@ std::vector<Measurement> peer_dam_break(const Options& options) {
   return rows;
 }
 
+// --- The peers' 3D dam break -------------------------------------------------------------------
+
+// examples/dam_break_peer_3d.json (SPlisHSPlasH's DamBreakModel), 1 s. No 3D reference has been
+// run, so the row has no error; its note gives the front's arrival at the far wall.
+std::vector<Measurement> peer_dam_break_3d(const Options& options) {
+  // r0 = 0.05 m: 8000 water particles (the peers' particle radius, 0.025 m); 1/46 m: 46^3 =
+  // 97 336, the count SPlisHSPlasH 2.16 DFSPH was timed at here (90 s for 1 s, 2 threads).
+  const auto levels = r0_levels(options, {0.05, 1.0 / 46.0}, {0.1});
+  const std::vector<Variant> variants = {{"default", {}}, {"cfl_absolute", {"time.cfl_speed=absolute"}}};
+  return sweep("peer_dam_break_3d", options, variants, levels, [&](const Variant& variant, double r0, int threads) {
+    Meter meter(threads);
+    auto sim = io::make_simulation<3>("dam_break_peer_3d.json",
+                                      joined({io::assignment("resolution.r0", r0)}, variant.overrides));
+    const double far_wall = 2.0 - 2.0 * r0;
+    double arrival = 0.0, last_time = 0.0, last_front = -0.95;
+    for (double t = 0.01; t <= 1.0 + 1e-9; t += 0.01) {
+      meter.advance(*sim, t);
+      const auto& q = sim->particles();
+      const double front = postproc::surge_front<3>(q.position.leftCols(q.fluid_count), 0, r0);
+      if (arrival == 0.0 && front >= far_wall)
+        arrival = last_time + (sim->time() - last_time) * (far_wall - last_front) / std::max(front - last_front, 1e-12);
+      last_time = sim->time();
+      last_front = front;
+    }
+    Measurement m;
+    m.case_name = "peer_dam_break_3d";
+    m.dimension = 3;
+    m.level = r0_text(r0);
+    meter.finish(m, sim->particles().fluid_count, sim->time());
+    m.error_name = "none (no 3D reference run)";
+    char note[64];
+    std::snprintf(note, sizeof note, "front at the far wall at %.4f s", arrival);
+    m.note = note;
+    return m;
+  });
+}
+
 // --- Per-step cost against N ----------------------------------------------------------------
 
 std::vector<Measurement> scaling(const Options& options) {
@@ -870,6 +907,11 @@ const std::vector<Case>& cases() {
        "ic_cg_corrected_every_step (the defaults before session 28) and cholmod take the deferred Laplacian "
        "correction in every step (up to 20 PPE solves a step) and are not run below r0 = 20 mm.",
        peer_dam_break},
+      {"peer_dam_break_3d",
+       "The peers' 3D dam break (examples/dam_break_peer_3d.json, SPlisHSPlasH's DamBreakModel: a 1 m cube of water in "
+       "a 4 x 3 x 1.5 m tank), 1 s, at 8000 and 97 336 water particles; cost only (no 3D reference), the front's "
+       "arrival at the far wall in the note.",
+       peer_dam_break_3d},
       {"scaling",
        "Cost per step against N: the peers' dam break from rest, 5 steps after 2 warm-up steps, r0 halved from "
        "0.0237 m (3969 particles) to about 1e6 particles.",
