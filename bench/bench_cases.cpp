@@ -769,7 +769,9 @@ std::vector<Measurement> peer_dam_break_3d(const Options& options) {
   // r0 = 0.05 m: 8000 water particles (the peers' particle radius, 0.025 m); 1/46 m: 46^3 =
   // 97 336, the count SPlisHSPlasH 2.16 DFSPH was timed at here (90 s for 1 s, 2 threads).
   const auto levels = r0_levels(options, {0.05, 1.0 / 46.0}, {0.1});
-  const std::vector<Variant> variants = {{"default", {}}, {"cfl_absolute", {"time.cfl_speed=absolute"}}};
+  // The paper's V_max, at the coarse level only: at 97 336 particles it takes about twice the
+  // default's steps (its dt follows the fastest particle).
+  const std::vector<Variant> variants = {{"default", {}}, {"cfl_absolute", {"time.cfl_speed=absolute"}, false, 0.04}};
   return sweep("peer_dam_break_3d", options, variants, levels, [&](const Variant& variant, double r0, int threads) {
     Meter meter(threads);
     auto sim = io::make_simulation<3>("dam_break_peer_3d.json",
