@@ -28,6 +28,7 @@
 // reach of what it closes on at least one step before it could arrive.
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "sim/neighbours.hpp"
 #include "sim/particles.hpp"
